@@ -186,22 +186,32 @@ mod tests {
         (x, vec![hex(0), hex(1)])
     }
 
+    /// The velocities `ω × x` of a rigid spin about the origin \[m/s\].
+    fn rigid(w: [f64; 3], x: &[[f64; 3]]) -> Vec<[f64; 3]> {
+        x.iter()
+            .map(|p| {
+                [
+                    w[1] * p[2] - w[2] * p[1],
+                    w[2] * p[0] - w[0] * p[2],
+                    w[0] * p[1] - w[1] * p[0],
+                ]
+            })
+            .collect()
+    }
+
     #[test]
     fn a_rigid_motion_gives_back_its_translation_and_spin() {
         let (x, e) = slab();
         let w = [0.3, -1.2, 2.5];
         let v0 = [4.0, -1.0, 7.0];
         let c = [1.0, 0.5, 0.5];
-        let vel: Vec<[f64; 3]> = x
+        let r: Vec<[f64; 3]> = x
             .iter()
-            .map(|p| {
-                let r = [p[0] - c[0], p[1] - c[1], p[2] - c[2]];
-                [
-                    v0[0] + w[1] * r[2] - w[2] * r[1],
-                    v0[1] + w[2] * r[0] - w[0] * r[2],
-                    v0[2] + w[0] * r[1] - w[1] * r[0],
-                ]
-            })
+            .map(|p| [p[0] - c[0], p[1] - c[1], p[2] - c[2]])
+            .collect();
+        let vel: Vec<[f64; 3]> = rigid(w, &r)
+            .into_iter()
+            .map(|u| [v0[0] + u[0], v0[1] + u[1], v0[2] + u[2]])
             .collect();
         let vols: Vec<f64> = e.iter().map(|c| volume(&x, c)).collect();
         let p = properties(&[0, 1], &e, &[2.0, 2.0], &vols, &x, &vel, Average::Mass);
@@ -261,16 +271,7 @@ mod tests {
                 .map(|p| std::array::from_fn(|i| (0..3).map(|k| r[i][k] * p[k]).sum()))
                 .collect();
             let w = [2.0 * next(), 2.0 * next(), 2.0 * next()];
-            let vel: Vec<[f64; 3]> = x
-                .iter()
-                .map(|p| {
-                    [
-                        w[1] * p[2] - w[2] * p[1],
-                        w[2] * p[0] - w[0] * p[2],
-                        w[0] * p[1] - w[1] * p[0],
-                    ]
-                })
-                .collect();
+            let vel = rigid(w, &x);
             let vols: Vec<f64> = e.iter().map(|c| volume(&x, c)).collect();
             let p = properties(&[0, 1], &e, &[2.0, 2.0], &vols, &x, &vel, Average::Mass);
             for k in 0..3 {
@@ -291,16 +292,7 @@ mod tests {
         let axis = [1.0 / 3.0, 2.0 / 3.0, 2.0 / 3.0];
         let x: Vec<[f64; 3]> = (0..8).map(|k| axis.map(|a| a * (k as f64 - 3.5))).collect();
         let w = [0.7, -1.1, 0.4];
-        let vel: Vec<[f64; 3]> = x
-            .iter()
-            .map(|p| {
-                [
-                    w[1] * p[2] - w[2] * p[1],
-                    w[2] * p[0] - w[0] * p[2],
-                    w[0] * p[1] - w[1] * p[0],
-                ]
-            })
-            .collect();
+        let vel = rigid(w, &x);
         let e = [[0, 1, 2, 3, 4, 5, 6, 7]];
         let p = properties(&[0], &e, &[8.0], &[0.0], &x, &vel, Average::Mass);
         let along: f64 = (0..3).map(|k| w[k] * axis[k]).sum();

@@ -156,6 +156,21 @@ pub(crate) mod tests {
         ]
     }
 
+    /// The cube of edge `h` \[m\] with a corner at the origin, in the node order of [`Nodal`].
+    pub fn cube(h: f64) -> Nodal {
+        let c = [
+            [0., 0., 0.],
+            [1., 0., 0.],
+            [1., 1., 0.],
+            [0., 1., 0.],
+            [0., 0., 1.],
+            [1., 0., 1.],
+            [1., 1., 1.],
+            [0., 1., 1.],
+        ];
+        c.map(|p| p.map(|q| q * h))
+    }
+
     /// Volume by Grandy's closed form of ∫ det J (exact for the trilinear map), the independent
     /// computation of `debris-fragments` (which cuts fragments with it, and checks it against
     /// 2×2×2 Gauss quadrature).
@@ -204,11 +219,7 @@ pub(crate) mod tests {
 
     #[test]
     fn cube_characteristic_length_is_its_edge() {
-        let mut x = distorted();
-        for (k, p) in x.iter_mut().enumerate() {
-            let c = [[0., 0.], [1., 0.], [1., 1.], [0., 1.]][k % 4];
-            *p = [2.0 * c[0], 2.0 * c[1], 2.0 * (k / 4) as f64];
-        }
+        let x = cube(2.0);
         let (_, v) = gradient(&x);
         assert!((v - 8.0).abs() < 1e-14);
         assert!((characteristic_length(&x, v) - 2.0).abs() < 1e-14);

@@ -171,6 +171,22 @@ pub(crate) struct LoneLengths {
 pub(crate) fn lengths(b: &Nodal, volume: f64, masks: [u8; 3]) -> LoneLengths {
     let mut s_tr = 0.0;
     let mut gram: f64 = 0.0;
+    // With one mask on all three axes every `M_i` is the same positive semi-definite `M`, and
+    // `S_tr = tr M ≥ λ_max(M)`: the eigenvalues cannot raise the bound (every free element
+    // without supports takes this branch).
+    if masks[0] == masks[1] && masks[1] == masks[2] {
+        let mask = masks[0];
+        for (k, bk) in b.iter().enumerate() {
+            if mask & (1 << k) != 0 {
+                s_tr += bk[0] * bk[0] + bk[1] * bk[1] + bk[2] * bk[2];
+            }
+        }
+        let l = len_of(volume, s_tr);
+        return LoneLengths {
+            all: l,
+            volumetric: l,
+        };
+    }
     for (axis, mask) in masks.into_iter().enumerate() {
         if mask == 0 {
             continue;
@@ -189,36 +205,26 @@ pub(crate) fn lengths(b: &Nodal, volume: f64, masks: [u8; 3]) -> LoneLengths {
         }
         gram = gram.max(principal_values(&m)[0]);
     }
-    let len = |s: f64| {
-        if s > 0.0 {
-            volume / (2.0 * s).sqrt()
-        } else {
-            f64::INFINITY
-        }
-    };
     LoneLengths {
-        all: len(s_tr.max(gram)),
-        volumetric: len(s_tr),
+        all: len_of(volume, s_tr.max(gram)),
+        volumetric: len_of(volume, s_tr),
+    }
+}
+
+/// `V / √(2 s)`, infinite when `s` is not positive \[m\].
+#[inline]
+fn len_of(volume: f64, s: f64) -> f64 {
+    if s > 0.0 {
+        volume / (2.0 * s).sqrt()
+    } else {
+        f64::INFINITY
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn cube(h: f64) -> Nodal {
-        let c = [
-            [0., 0., 0.],
-            [1., 0., 0.],
-            [1., 1., 0.],
-            [0., 1., 0.],
-            [0., 0., 1.],
-            [1., 0., 1.],
-            [1., 1., 1.],
-            [0., 1., 1.],
-        ];
-        c.map(|p| p.map(|q| q * h))
-    }
+    use crate::hex::tests::{cube, distorted};
 
     /// The free cube's length is `h/√3` (its breathing mode `ω² = 12K/ρh²` at G = 0); a
     /// face of lone corners gives `h √(2/3)`; free along one axis only, `h`; no free dof, no
@@ -232,5 +238,32 @@ mod tests {
         assert_eq!(lengths(&b, v, [0; 3]).all, f64::INFINITY);
         // Free along z only (uniaxial strain): the continuum's h.
         assert!((lengths(&b, v, [0, 0, 0xff]).all - h).abs() < 1e-15);
+    }
+
+    /// One mask on all three axes takes the short branch; the Gram eigenvalues it skips do
+    /// not raise the bound (`λ_max(M) ≤ tr M`) on a distorted element, for any mask.
+    #[test]
+    fn equal_masks_need_no_eigenvalues() {
+        let (b, v) = gradient(&distorted());
+        for mask in 1..=255u8 {
+            let mut m = [0.0; 6];
+            let mut tr = 0.0;
+            for (k, bk) in b.iter().enumerate() {
+                if mask & (1 << k) != 0 {
+                    m[0] += bk[0] * bk[0];
+                    m[1] += bk[1] * bk[1];
+                    m[2] += bk[2] * bk[2];
+                    m[3] += bk[0] * bk[1];
+                    m[4] += bk[1] * bk[2];
+                    m[5] += bk[2] * bk[0];
+                    tr += bk[0] * bk[0] + bk[1] * bk[1] + bk[2] * bk[2];
+                }
+            }
+            assert!(principal_values(&m)[0] <= tr * (1.0 + 1e-15));
+            let want = v / (2.0 * tr).sqrt();
+            let got = lengths(&b, v, [mask; 3]);
+            assert!((got.all - want).abs() <= 1e-15 * want, "{mask:#x}");
+            assert_eq!(got.all, got.volumetric);
+        }
     }
 }
