@@ -4,8 +4,9 @@
 //! 1.83 M cell-updates/s on one core, issue #10). A cell-update is one cell advanced by one
 //! whole step (its three sweeps), as pyclaw counts it. Besides criterion's time per step it
 //! prints cell-updates per second by wall clock and by process CPU time, the speed-up on two
-//! threads and the bytes per cell, then the one-thread rate of the same problem with a
-//! disturbed ambient (no two cells alike: the general path of every cell, see [`disturbed`]).
+//! threads (both timing the same steps) and the bytes per cell, then the one- and two-thread
+//! rates of the same problem with a disturbed ambient (no two cells alike: the general path
+//! of every cell, see [`disturbed`]).
 
 mod common;
 
@@ -81,12 +82,19 @@ fn rates(e: &mut Euler, threads: usize, steps: usize) -> (f64, f64) {
     })
 }
 
-fn summary(e: &mut Euler) {
+/// The one- and two-thread rates of the same steps: each thread count advances its own copy
+/// of the problem from the same state (`make` is deterministic), so that both time the same
+/// work (the blast disturbs more cells with every step).
+fn paired_rates(make: impl Fn() -> Euler, steps: usize) -> [(f64, f64); 2] {
+    [1, 2].map(|threads| rates(&mut make(), threads, steps))
+}
+
+fn summary(n: usize) -> Euler {
     let steps = 3;
-    let (w1, c1) = rates(e, 1, steps);
-    let (w2, c2) = rates(e, 2, steps);
-    let n = e.grid.len();
-    println!("euler step, {n} cells, {steps} steps, air + TNT products, MC limiter, HLLC");
+    let [(w1, c1), (w2, c2)] = paired_rates(|| euler(n), steps);
+    let e = euler(n);
+    let cells = e.grid.len();
+    println!("euler step, {cells} cells, {steps} steps, air + TNT products, MC limiter, HLLC");
     println!("  1 thread : {w1:.3e} cell-updates/s wall, {c1:.3e} per CPU-second");
     println!(
         "  2 threads: {w2:.3e} cell-updates/s wall, {c2:.3e} per CPU-second; speed-up {:.2}",
@@ -99,25 +107,28 @@ fn summary(e: &mut Euler) {
     );
     println!(
         "  memory: {:.1} bytes/cell",
-        e.memory_bytes() as f64 / n as f64
+        e.memory_bytes() as f64 / cells as f64
     );
+    e
 }
 
-/// The one-thread rate of [`disturbed`], every cell on the general path.
+/// The rates of [`disturbed`], every cell on the general path, on the same steps.
 fn summary_disturbed(n: usize) {
-    let mut e = disturbed(n);
-    let (w1, c1) = rates(&mut e, 1, 3);
+    let [(w1, c1), (w2, _)] = paired_rates(|| disturbed(n), 3);
     println!(
         "  disturbed ambient (no two cells alike), 1 thread: {w1:.3e} cell-updates/s wall, \
          {c1:.3e} per CPU-second; vs 1.83e6: {:.2}",
         w1 / 1.83e6
     );
+    println!(
+        "  disturbed ambient, 2 threads: {w2:.3e} cell-updates/s wall; speed-up {:.2}",
+        w2 / w1
+    );
 }
 
 fn bench(c: &mut Criterion) {
     let n = cells_per_axis();
-    let mut e = euler(n);
-    summary(&mut e);
+    let mut e = summary(n);
     summary_disturbed(n);
     let mut g = c.benchmark_group(format!("euler_step_{n}"));
     g.sample_size(10);

@@ -40,6 +40,9 @@ def run(binary, n):
     m = re.search(r"disturbed ambient .*1 thread: ([0-9.e+]+) cell-updates/s wall", out)
     if m:
         fig["d1"] = float(m.group(1))
+    m = re.search(r"disturbed ambient, 2 threads: ([0-9.e+]+) cell-updates/s wall", out)
+    if m:
+        fig["d2"] = float(m.group(1))
     for key, pattern in FIGURES.items():
         m = re.search(pattern, out)
         if not m:
@@ -87,6 +90,9 @@ def main():
     for which in ("old", "new"):
         s = statistics.median(r["w2"] / r["w1"] for r in runs[which])
         print(f"  two-thread speed-up, {which}: median {s:.2f}x")
+        if all("d2" in r for r in runs[which]):
+            s = statistics.median(r["d2"] / r["d1"] for r in runs[which])
+            print(f"  two-thread speed-up, disturbed, {which}: median {s:.2f}x")
     print(f"load average after: {load()}")
     if not args.no_pyclaw:
         here = os.path.dirname(os.path.abspath(__file__))

@@ -350,8 +350,8 @@ impl Euler {
         self.time += dt;
         self.cycle += 1;
         if let Some(c) = self.fields.columns[ENERGY]
-            .iter()
-            .position(|e| !e.is_finite())
+            .par_iter()
+            .position_first(|e| !e.is_finite())
         {
             return Err(EulerError::NonFinite {
                 cell: c,

@@ -175,22 +175,31 @@ impl Coupling {
         Ok(())
     }
 
-    /// The wall velocity of each solid cell with a wall face: the mean velocity `vⁿ⁺¹ᐟ²` of its
-    /// element's nodes (the velocity over the interval the fluid now advances through).
+    /// The wall velocity of each solid cell with a wall face, along the face's axis: the mean
+    /// velocity `vⁿ⁺¹ᐟ²` of the nodes of the segment the face loads (the velocity over the
+    /// interval the fluid now advances through, and the one the load's work on the structure
+    /// sees); the mean of the segments where a cell has wall faces on both sides of an axis.
     fn set_wall_velocities(&mut self, solver: &Solver) {
         let d = &solver.domain;
         let Some(walls) = self.euler.walls.as_mut() else {
             return;
         };
         for f in &self.staircase.faces {
-            let e = self.staircase.owner[f.solid] as usize;
-            let mut v = [0.0; 3];
-            for &n in &d.conn[e] {
-                for a in 0..3 {
-                    v[a] += 0.125 * d.v[n as usize][a];
-                }
+            walls.velocity[f.solid][f.axis] = 0.0;
+        }
+        let mut count = vec![[0u8; 3]; walls.velocity.len()];
+        for f in &self.staircase.faces {
+            let seg = &self.staircase.segments[f.segment];
+            let v: f64 = seg.iter().map(|&n| 0.25 * d.v[n as usize][f.axis]).sum();
+            walls.velocity[f.solid][f.axis] += v;
+            count[f.solid][f.axis] += 1;
+        }
+        for f in &self.staircase.faces {
+            let c = &mut count[f.solid][f.axis];
+            if *c > 1 {
+                walls.velocity[f.solid][f.axis] /= f64::from(*c);
+                *c = 1;
             }
-            walls.velocity[f.solid] = v;
         }
     }
 
@@ -395,6 +404,48 @@ mod tests {
             "{:?}",
             t.momentum
         );
+    }
+
+    #[test]
+    fn the_walls_move_with_the_faces_they_load_so_both_sides_see_one_power() {
+        // The block compressing uniformly about its centre, v = −ε̇ (x − c): a pressure p on
+        // every wall face does the work rate Σ p a w on the fluid's walls and Σ p A·v̄ (the
+        // mean of the segment's nodes) on the structure; they agree when w is the segment's
+        // velocity (the element's mean, −ε̇ (x_e − c), is half of it here).
+        let (mut s, mut c) = block();
+        let rate = 100.0;
+        for (v, x) in s.domain.v.iter_mut().zip(&s.domain.x) {
+            *v = x.map(|q| -rate * (q - 0.5));
+        }
+        c.set_wall_velocities(&s);
+        let walls = c.euler.walls.as_ref().unwrap();
+        let p = 1.0e5;
+        let cell_face = 0.1 * 0.1;
+        let mut fluid = 0.0;
+        for f in &c.staircase.faces {
+            // Along +axis on a solid cell above the face, −axis below it.
+            let sign = if f.solid == f.cell { 1.0 } else { -1.0 };
+            fluid += sign * p * cell_face * walls.velocity[f.solid][f.axis];
+        }
+        let mut structure = 0.0;
+        for seg in &c.staircase.segments {
+            let x = |k: usize| s.domain.x[seg[k] as usize];
+            let a = crate::hex::cross(
+                &crate::hex::sub(&x(2), &x(0)),
+                &crate::hex::sub(&x(3), &x(1)),
+            );
+            for &n in seg {
+                let v = s.domain.v[n as usize];
+                structure -= p * 0.5 * (a[0] * v[0] + a[1] * v[1] + a[2] * v[2]) * 0.25;
+            }
+        }
+        // Every face of the 0.2 m cube compresses at ε̇ · 0.1 m: power 6 p (0.2 m)² ε̇ 0.1 m.
+        let exact = 6.0 * p * 0.04 * rate * 0.1;
+        assert!(
+            (structure - exact).abs() < 1e-9 * exact,
+            "{structure} {exact}"
+        );
+        assert!((fluid - exact).abs() < 1e-9 * exact, "{fluid} {exact}");
     }
 
     #[test]
