@@ -47,6 +47,10 @@ impl PressureLoad for Blast {
     fn pressures(&self, segments: &Segments, out: &mut [f64]) {
         self.0.pressures(segments, out)
     }
+
+    fn forces(&self, segments: &Segments, out: &mut [[f64; 3]]) -> bool {
+        self.0.forces(segments, out)
+    }
 }
 
 /// Centroid (mean of the four nodes) and area vector `½ (x₃ − x₁) × (x₄ − x₂)` of each

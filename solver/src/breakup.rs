@@ -93,6 +93,10 @@ impl PressureLoad for Box<dyn PressureLoad> {
     fn pressures(&self, segments: &crate::Segments, out: &mut [f64]) {
         (**self).pressures(segments, out)
     }
+
+    fn forces(&self, segments: &crate::Segments, out: &mut [[f64; 3]]) -> bool {
+        (**self).forces(segments, out)
+    }
 }
 
 /// When the break-up hands its fragments to the throw.

@@ -32,6 +32,14 @@ pub trait PressureLoad: Send + Sync {
             *o = self.pressure(segments.time, k, *c);
         }
     }
+
+    /// A force on each segment besides its pressure \[N\], shared equally by its four nodes:
+    /// for a load that does not act along the segment's normal, such as the fluid coupling's
+    /// wall impulses, which act along the grid's axes (`crate::fsi`). Returns false, the
+    /// default, for a load without one (`out` is then not read).
+    fn forces(&self, _segments: &Segments, _out: &mut [[f64; 3]]) -> bool {
+        false
+    }
 }
 
 impl<F> PressureLoad for F
@@ -60,7 +68,9 @@ pub struct SegmentBuffers {
     area_vectors: Vec<[f64; 3]>,
     velocities: Vec<[f64; 3]>,
     alive: Vec<bool>,
-    /// The pressures of the last call \[Pa\].
+    forces: Vec<[f64; 3]>,
+    /// The pressures of the last call \[Pa\] (with a load's [`PressureLoad::forces`], their
+    /// normal component per area, `−F·A/|A|²`, added: for the record).
     pub pressures: Vec<f64>,
 }
 
@@ -91,9 +101,10 @@ pub(crate) fn apply_all(
 
 /// Adds the nodal forces of a pressure load to `force`: each of the four nodes carries a
 /// quarter of `−p A n`, with the area vector `A n = ½ (x₃ − x₁) × (x₄ − x₂)` (one-point
-/// quadrature of the segment; LS-DYNA Theory Manual, "Loads: pressure on segments"). Segments
-/// of eroded elements (`alive[owner]` false) carry none. The pressures used stay in
-/// `buffers.pressures` (for the record).
+/// quadrature of the segment; LS-DYNA Theory Manual, "Loads: pressure on segments"), and a
+/// quarter of the load's [`PressureLoad::forces`] where it has them. Segments of eroded
+/// elements (`alive[owner]` false) carry none. The pressures used stay in `buffers.pressures`
+/// (for the record).
 pub fn apply(
     load: &FacePressure,
     t: f64,
@@ -148,6 +159,26 @@ pub fn apply(
             }
         }
     }
+    b.forces.clear();
+    b.forces.resize(load.segments.len(), [0.0; 3]);
+    if !load.load.forces(&segments, &mut b.forces) {
+        return;
+    }
+    for (k, s) in load.segments.iter().enumerate() {
+        if !b.alive[k] {
+            continue;
+        }
+        let (f, a) = (b.forces[k], b.area_vectors[k]);
+        for &n in s {
+            for i in 0..3 {
+                force[n as usize][i] += 0.25 * f[i];
+            }
+        }
+        let a2 = a[0] * a[0] + a[1] * a[1] + a[2] * a[2];
+        if a2 > 0.0 {
+            b.pressures[k] -= (f[0] * a[0] + f[1] * a[1] + f[2] * a[2]) / a2;
+        }
+    }
 }
 
 #[cfg(test)]
@@ -183,5 +214,54 @@ mod tests {
         load.owners.clear();
         apply(&load, 2.0, &x, &v, &[false], &mut b, &mut f);
         assert!(f.iter().map(|v| v[2]).sum::<f64>() < 0.0);
+    }
+
+    /// A load with a force per segment: the segment's nodes take a quarter of it each,
+    /// whatever the segment's direction, and the record holds its normal part per area.
+    struct Push([f64; 3]);
+
+    impl PressureLoad for Push {
+        fn pressure(&self, _t: f64, _segment: usize, _centroid: [f64; 3]) -> f64 {
+            0.0
+        }
+
+        fn forces(&self, _segments: &Segments, out: &mut [[f64; 3]]) -> bool {
+            out.fill(self.0);
+            true
+        }
+    }
+
+    #[test]
+    fn a_force_load_pushes_a_tilted_segment_along_the_force() {
+        // The unit square turned 30° about y: outward normal (sin 30°, 0, cos 30°).
+        let (s30, c30) = (0.5f64, 0.75f64.sqrt());
+        let x = [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [1.0, 1.0, 0.0],
+            [0.0, 1.0, 0.0],
+        ]
+        .map(|p| [c30 * p[0], p[1], -s30 * p[0]]);
+        let f_seg = [-3.0e3, 0.0, 0.0];
+        let load = FacePressure {
+            segments: vec![[0, 1, 2, 3]],
+            owners: vec![0],
+            load: Box::new(Push(f_seg)),
+        };
+        let mut f = vec![[0.0; 3]; 4];
+        let mut b = SegmentBuffers::default();
+        apply(&load, 0.0, &x, &[[0.0; 3]; 4], &[true], &mut b, &mut f);
+        for n in &f {
+            assert_eq!(*n, [-750.0, 0.0, 0.0]);
+        }
+        // −F·n / |A| with |A| = 1: 3 kPa × sin 30°.
+        assert!(
+            (b.pressures[0] - 3.0e3 * s30).abs() < 1e-9,
+            "{}",
+            b.pressures[0]
+        );
+        let mut f = vec![[0.0; 3]; 4];
+        apply(&load, 0.0, &x, &[[0.0; 3]; 4], &[false], &mut b, &mut f);
+        assert!(f.iter().all(|v| *v == [0.0; 3]));
     }
 }

@@ -1,7 +1,8 @@
-//! The fluid's pressure on the structure's segments, as a [`PressureLoad`] the solver's load
-//! stage evaluates. The coupling driver sets the pressures between steps; the load records the
-//! area vectors and liveness the solver used, so that the driver books the impulse actually
-//! applied.
+//! The fluid's load on the structure's segments, as a [`PressureLoad`] the solver's load
+//! stage evaluates: a force per segment ([`PressureLoad::forces`]), the wall impulses of the
+//! fluid along the grid's axes spread over the coming structure steps, and no pressure. The
+//! coupling driver sets the forces between steps; the load records the area vectors and
+//! liveness the solver used, so that the driver books the impulse actually applied.
 
 use crate::loads::{PressureLoad, Segments};
 use std::sync::{Arc, Mutex, MutexGuard};
@@ -9,8 +10,8 @@ use std::sync::{Arc, Mutex, MutexGuard};
 /// What the driver and the load share.
 #[derive(Debug, Default, Clone, PartialEq)]
 pub struct Shared {
-    /// Pressure on each segment for the coming structure step \[Pa\].
-    pub pressure: Vec<f64>,
+    /// Force on each segment for the coming structure step \[N\].
+    pub force: Vec<[f64; 3]>,
     /// The area vectors the last load evaluation used \[m²\].
     pub area: Vec<[f64; 3]>,
     /// Whether the owner of each segment was alive at the last load evaluation.
@@ -20,8 +21,8 @@ pub struct Shared {
 impl Shared {
     /// Sized for `n` segments, unloaded.
     pub fn resize(&mut self, n: usize) {
-        self.pressure.clear();
-        self.pressure.resize(n, 0.0);
+        self.force.clear();
+        self.force.resize(n, [0.0; 3]);
         self.area.clear();
         self.area.resize(n, [0.0; 3]);
         self.alive.clear();
@@ -41,17 +42,26 @@ impl FluidLoad {
 }
 
 impl PressureLoad for FluidLoad {
-    fn pressure(&self, _t: f64, segment: usize, _centroid: [f64; 3]) -> f64 {
-        self.lock().pressure.get(segment).copied().unwrap_or(0.0)
+    fn pressure(&self, _t: f64, _segment: usize, _centroid: [f64; 3]) -> f64 {
+        0.0
     }
 
     fn pressures(&self, segments: &Segments, out: &mut [f64]) {
         let mut s = self.lock();
+        out.fill(0.0);
+        s.area.copy_from_slice(segments.area_vectors);
+        s.alive.copy_from_slice(segments.alive);
+    }
+
+    fn forces(&self, segments: &Segments, out: &mut [[f64; 3]]) -> bool {
+        let s = self.lock();
         for (k, o) in out.iter_mut().enumerate() {
-            let alive = segments.alive[k];
-            *o = if alive { s.pressure[k] } else { 0.0 };
-            s.area[k] = segments.area_vectors[k];
-            s.alive[k] = alive;
+            *o = if segments.alive[k] {
+                s.force[k]
+            } else {
+                [0.0; 3]
+            };
         }
+        true
     }
 }

@@ -132,7 +132,7 @@ impl Coupling {
                     continue;
                 }
                 for a in 0..3 {
-                    let applied = -s.pressure[k] * s.area[k][a] * dt_n;
+                    let applied = s.force[k][a] * dt_n;
                     pending[a] -= applied;
                     self.exchange.impulse_applied[a] += applied;
                 }
@@ -156,7 +156,7 @@ impl Coupling {
             if self.subcycle {
                 self.fluid_dt = self.euler.stable_dt();
             }
-            self.collect(solver, gap);
+            self.collect(gap);
         }
         Ok(())
     }
@@ -204,10 +204,11 @@ impl Coupling {
     }
 
     /// Moves the wall impulses of the last fluid interval (length `interval`) into the bank and
-    /// sets the pressures that apply the bank over the coming structure steps:
-    /// `p_k = −(J_k · A_k) / (|A_k|² Δt)` (the component of the banked impulse along the
-    /// segment's normal; all of it for a segment normal to a grid axis).
-    fn collect(&mut self, solver: &Solver, interval: f64) {
+    /// sets the forces that apply the bank over the coming structure steps, `F_k = J_k / Δt`
+    /// along the impulse itself: the fluid pushes its staircase's faces along the grid's axes,
+    /// whatever the direction of the segment behind them, so that the impulse received is the
+    /// impulse given, at the velocity the fluid's wall work used.
+    fn collect(&mut self, interval: f64) {
         let Some(walls) = self.euler.walls.as_mut() else {
             return;
         };
@@ -217,22 +218,12 @@ impl Coupling {
             self.exchange.impulse_from_fluid[f.axis] += j;
             self.exchange.work_on_walls += j * walls.velocity[f.solid][f.axis];
         }
-        let x = &solver.domain.x;
         let mut s = self.load.lock();
-        for (k, seg) in self.staircase.segments.iter().enumerate() {
-            let p = |n: usize| x[seg[n] as usize];
-            let a = crate::hex::cross(
-                &crate::hex::sub(&p(2), &p(0)),
-                &crate::hex::sub(&p(3), &p(1)),
-            );
-            let a = [0.5 * a[0], 0.5 * a[1], 0.5 * a[2]];
-            let a2 = a[0] * a[0] + a[1] * a[1] + a[2] * a[2];
-            let j = self.pending[k];
-            let ja = j[0] * a[0] + j[1] * a[1] + j[2] * a[2];
-            s.pressure[k] = if a2 > 0.0 && interval > 0.0 {
-                -ja / (a2 * interval)
+        for (force, j) in s.force.iter_mut().zip(&self.pending) {
+            *force = if interval > 0.0 {
+                j.map(|x| x / interval)
             } else {
-                0.0
+                [0.0; 3]
             };
         }
     }
@@ -278,14 +269,18 @@ impl Coupling {
         self.exchange.rebuilds += 1;
     }
 
-    /// The pressure segment `k` carries in the coming structure step \[Pa\].
+    /// The normal pressure of the force segment `k` carries in the coming structure step,
+    /// `−F·A/|A|²` with the area vector of the last load evaluation (`NaN` before the first)
+    /// \[Pa\].
     pub fn pressure(&self, k: usize) -> f64 {
-        self.load
-            .lock()
-            .pressure
-            .get(k)
-            .copied()
-            .unwrap_or(f64::NAN)
+        let s = self.load.lock();
+        match (s.force.get(k), s.area.get(k)) {
+            (Some(f), Some(a)) => {
+                let a2 = a[0] * a[0] + a[1] * a[1] + a[2] * a[2];
+                -(f[0] * a[0] + f[1] * a[1] + f[2] * a[2]) / a2
+            }
+            _ => f64::NAN,
+        }
     }
 
     /// The impulse received from the fluid and not applied to the structure yet \[N·s\].

@@ -56,7 +56,7 @@ impl Coupling {
         w.u64(x.structure_steps);
         w.u64(x.rebuilds);
         w.rows(&self.pending);
-        w.f64s(&self.load.lock().pressure);
+        w.rows(&self.load.lock().force);
         w.f64(self.dt_prev);
         w.f64(self.fluid_dt);
         let i = &self.initial;
@@ -107,7 +107,7 @@ impl Coupling {
         self.staircase = Staircase::new(&self.euler.grid, &solver.domain);
         let segments = self.staircase.segments.len();
         let pending = r.rows::<3>(Some(segments), "impulse bank")?;
-        let pressure = r.f64s(Some(segments), "segment pressures")?;
+        let force = r.rows::<3>(Some(segments), "segment forces")?;
         let dt_prev = r.f64("structure step")?;
         let fluid_dt = r.f64("fluid step")?;
         let initial = r.rows::<5>(Some(1), "initial fluid totals")?[0];
@@ -151,7 +151,7 @@ impl Coupling {
         {
             let mut s = self.load.lock();
             s.resize(segments);
-            s.pressure = pressure;
+            s.force = force;
         }
         self.pending = pending;
         self.dt_prev = dt_prev;
