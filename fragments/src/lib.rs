@@ -7,6 +7,7 @@
 //! coordinates, node velocities, connectivity, element masses, parts, alive flags, erosion
 //! times), filled from an LS-DYNA d3plot by the CLI or from the in-process solver's state.
 
+mod cells;
 pub mod element;
 pub mod lsdyna;
 pub mod output;
@@ -205,10 +206,11 @@ impl Breakup<'_> {
 pub fn define(b: &Breakup, o: &Options) -> Result<Fragments, BreakupError> {
     b.check(o)?;
     let n = b.elements.len();
+    let bounds = ties::bounds(b.initial);
     let tol = o
         .tolerance
-        .unwrap_or_else(|| ties::default_tolerance(b.initial));
-    let site = ties::sites(b.initial, tol);
+        .unwrap_or_else(|| ties::tolerance_within(bounds));
+    let site = ties::sites_within(b.initial, tol, bounds, cells::chunks(b.initial.len()));
     let contacts = ties::contacts(b.elements, &site);
     let (uneroded, broken_faces) =
         pools::uneroded(n, b.alive, &contacts, b.current, o.dmax, o.rule);

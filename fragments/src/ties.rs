@@ -2,11 +2,8 @@
 //! coincide at t = 0 are tied; a face between two elements is broken when its tied pairs have
 //! separated by more than d_max^cpp at the hand-off time.
 
-use crate::union_find::UnionFind;
-use foldhash::fast::FixedState;
+use crate::cells;
 use rayon::prelude::*;
-use std::collections::HashMap;
-use std::hash::Hash;
 
 /// The six faces of an 8-node solid (LS-DYNA node order), as local node indices.
 pub const FACES: [[usize; 4]; 6] = [
@@ -25,20 +22,29 @@ pub const FACES: [[usize; 4]; 6] = [
 /// tol/4 are therefore always joined, whatever the alignment; nodes farther apart than √3·tol
 /// never are.
 ///
-/// One pass in node order through a hash table of the cells seen so far gives each node the
-/// first (smallest) node of its cell; a second pass joins, through a union–find, the sites of
-/// near-boundary nodes that share a shifted cell (none in a mesh whose copies coincide to the
-/// bit, so the union–find is only built when needed). Copies identical to the bit to their
-/// site's first node skip the second pass (their shifted cell is that node's).
+/// The nodes are scanned in node order in one chunk per thread, each chunk through its own
+/// hash tables of primary and shifted cells, and the chunks' first nodes are then resolved
+/// against the earlier chunks' tables (`cells::join`): the same sites for any thread count.
+/// A shifted cell holding two different sites joins them through a union–find (none in a
+/// mesh whose copies coincide to the bit, so the union–find is only built when needed).
 pub fn sites(initial: &[[f64; 3]], tol: f64) -> Vec<u32> {
-    let (lo, hi) = bounds(initial);
+    sites_within(initial, tol, bounds(initial), cells::chunks(initial.len()))
+}
+
+/// [`sites`] given the nodes' bounding box, the nodes scanned in `chunks` chunks.
+pub(crate) fn sites_within(
+    initial: &[[f64; 3]],
+    tol: f64,
+    (lo, hi): ([f64; 3], [f64; 3]),
+    chunks: usize,
+) -> Vec<u32> {
     // Cells per axis; keys pack into one u64 when each axis needs at most 21 bits.
     let packed = (0..3).all(|k| (hi[k] - lo[k]) / tol + 2.0 < (1u64 << 21) as f64);
-    let scaled = move |p: &[f64; 3], k: usize| (p[k] - lo[k]) / tol;
+    let scaled = move |p: &[f64; 3]| [0, 1, 2].map(|k| (p[k] - lo[k]) / tol);
     // Scaled coordinates are ≥ 0, so truncation is the floor (and `as` avoids a libm call).
-    let near = move |p: &[f64; 3]| {
-        (0..3).any(|k| {
-            let y = scaled(p, k) + 0.5;
+    let near = move |q: &[f64; 3]| {
+        q.iter().any(|&q| {
+            let y = q + 0.5;
             let f = if packed {
                 y - (y as u64) as f64
             } else {
@@ -47,24 +53,57 @@ pub fn sites(initial: &[[f64; 3]], tol: f64) -> Vec<u32> {
             !(0.25..=0.75).contains(&f)
         })
     };
+    // The shifted cell of a near-boundary node is its primary cell less, on each axis, 0 or 1
+    // (⌊q + ½⌋ − ⌊q⌋ for q ≥ 0): the shift code holds these three bits and bit 3 set.
+    let code = |d: [bool; 3]| 8 | u8::from(d[0]) | u8::from(d[1]) << 1 | u8::from(d[2]) << 2;
+    let bit = |c: u8, k: usize| (c >> k) & 1;
     if packed {
         let pack = |c: [u64; 3]| c[0] << 42 | c[1] << 21 | c[2];
-        join_cells(
+        cells::join(
             initial,
-            |p| pack([0, 1, 2].map(|k| (scaled(p, k) + 0.5) as u64)),
-            |p| near(p).then(|| pack([0, 1, 2].map(|k| scaled(p, k) as u64))),
+            chunks,
+            |p| {
+                let q = scaled(p);
+                let (a, b) = (q.map(|v| (v + 0.5) as u64), q.map(|v| v as u64));
+                (
+                    pack(a),
+                    if near(&q) {
+                        code([0, 1, 2].map(|k| a[k] != b[k]))
+                    } else {
+                        0
+                    },
+                )
+            },
+            |k, c| {
+                k - (u64::from(bit(c, 0)) << 42 | u64::from(bit(c, 1)) << 21 | u64::from(bit(c, 2)))
+            },
         )
     } else {
-        join_cells(
+        cells::join(
             initial,
-            |p| [0, 1, 2].map(|k| (scaled(p, k) + 0.5).floor() as i64),
-            |p| near(p).then(|| [0, 1, 2].map(|k| scaled(p, k).floor() as i64)),
+            chunks,
+            |p| {
+                let q = scaled(p);
+                let (a, b) = (
+                    q.map(|v| (v + 0.5).floor() as i64),
+                    q.map(|v| v.floor() as i64),
+                );
+                (
+                    a,
+                    if near(&q) {
+                        code([0, 1, 2].map(|k| a[k] != b[k]))
+                    } else {
+                        0
+                    },
+                )
+            },
+            |k, c| [0, 1, 2].map(|a| k[a] - i64::from(bit(c, a))),
         )
     }
 }
 
 /// Bounding box of the nodes, in fixed chunks (min and max do not depend on the order).
-fn bounds(x: &[[f64; 3]]) -> ([f64; 3], [f64; 3]) {
+pub(crate) fn bounds(x: &[[f64; 3]]) -> ([f64; 3], [f64; 3]) {
     let empty = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
     x.par_chunks(1 << 14)
         .map(|c| {
@@ -86,60 +125,13 @@ fn bounds(x: &[[f64; 3]]) -> ([f64; 3], [f64; 3]) {
         )
 }
 
-/// The sites of [`sites`] from each node's primary cell and, for near-boundary nodes, its
-/// shifted cell.
-fn join_cells<K: Copy + Eq + Hash + Send>(
-    x: &[[f64; 3]],
-    primary: impl Fn(&[f64; 3]) -> K + Sync + Send,
-    shifted: impl Fn(&[f64; 3]) -> Option<K>,
-) -> Vec<u32> {
-    let n = x.len();
-    let hasher = || FixedState::with_seed(0);
-    // Sized for a mesh of 8-node elements on their own nodes (8 copies per site); grows
-    // when there are more sites.
-    let mut first: HashMap<K, u32, FixedState> = HashMap::with_capacity_and_hasher(n / 8, hasher());
-    // The cells are computed in parallel, the table is filled in node order.
-    let cells: Vec<K> = x.par_iter().with_min_len(1 << 14).map(primary).collect();
-    let mut site: Vec<u32> = cells
-        .iter()
-        .enumerate()
-        .map(|(i, &k)| *first.entry(k).or_insert(i as u32))
-        .collect();
-    drop(cells);
-    drop(first);
-    let mut seen: HashMap<K, u32, FixedState> = HashMap::with_capacity_and_hasher(n / 8, hasher());
-    let mut uf: Option<UnionFind> = None;
-    for (i, p) in x.iter().enumerate() {
-        // A bit-identical copy of its site's first node has that node's shifted cell, met
-        // earlier in this pass with the same site: looking it up again changes nothing.
-        let own = site[i];
-        if (own as usize) != i && x[own as usize] == *p {
-            continue;
-        }
-        if let Some(k) = shifted(p) {
-            let other = *seen.entry(k).or_insert(own);
-            if other != own {
-                uf.get_or_insert_with(|| UnionFind::new(n))
-                    .union(other, own);
-            }
-        }
-    }
-    if let Some(mut uf) = uf {
-        let mut smallest = vec![u32::MAX; n];
-        for i in 0..n as u32 {
-            let r = uf.find(i) as usize;
-            smallest[r] = smallest[r].min(i);
-        }
-        for s in site.iter_mut() {
-            *s = smallest[uf.find(*s) as usize];
-        }
-    }
-    site
-}
-
 /// Default coincidence tolerance: 1e-6 of the model's bounding-box diagonal \[m\].
 pub fn default_tolerance(initial: &[[f64; 3]]) -> f64 {
-    let (lo, hi) = bounds(initial);
+    tolerance_within(bounds(initial))
+}
+
+/// [`default_tolerance`] given the nodes' bounding box.
+pub(crate) fn tolerance_within((lo, hi): ([f64; 3], [f64; 3])) -> f64 {
     let d = (0..3).map(|k| (hi[k] - lo[k]).powi(2)).sum::<f64>().sqrt();
     if d.is_finite() && d > 0.0 {
         1e-6 * d
@@ -312,6 +304,7 @@ impl Contact {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::union_find::UnionFind;
 
     /// Two unit cubes along x, exploded (own nodes each): element 0 nodes 0..8, element 1 8..16.
     fn two_cubes() -> (Vec<[f64; 3]>, Vec<[u32; 8]>) {
@@ -407,6 +400,75 @@ mod tests {
         let s = sites(&x, tol);
         for (i, &si) in s.iter().enumerate() {
             assert_eq!(si as usize, owner[i], "node {i}");
+        }
+    }
+
+    #[test]
+    fn any_number_of_chunks_gives_the_components_of_shared_cells() {
+        // 3000 nodes: 600 points 2.6 tol apart along a diagonal, each with 4 copies moved by
+        // up to ±0.6 tol per axis by a fixed pseudo-random sequence, the copies shuffled in
+        // node order. Reference: nodes are joined when they share a primary cell
+        // (⌊q + ½⌋, q = (x − lo)/tol) or, both within a quarter cell of a boundary on some
+        // axis, a shifted cell (⌊q⌋); each site is the smallest node of its component, by an
+        // all-pairs union–find.
+        let tol = 1e-3;
+        let mut state = 99u64;
+        let mut next = || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut x: Vec<[f64; 3]> = (0..3000)
+            .map(|i| [0, 1, 2].map(|k| (i / 5) as f64 * 2.6 * tol + (k as f64) * 1e-2))
+            .collect();
+        for p in x.iter_mut() {
+            for c in p.iter_mut() {
+                *c += 1.2 * tol * (next() - 0.5);
+            }
+        }
+        for i in (1..x.len()).rev() {
+            let j = (next() * (i + 1) as f64) as usize % (i + 1);
+            x.swap(i, j);
+        }
+        let b = bounds(&x);
+        let q = |p: &[f64; 3]| [0, 1, 2].map(|k| (p[k] - b.0[k]) / tol);
+        let primary = |p: &[f64; 3]| q(p).map(|v| (v + 0.5).floor());
+        let shifted = |p: &[f64; 3]| {
+            let v = q(p);
+            v.iter()
+                .any(|&v| {
+                    let f = (v + 0.5) - (v + 0.5).floor();
+                    !(0.25..=0.75).contains(&f)
+                })
+                .then(|| v.map(f64::floor))
+        };
+        let mut uf = UnionFind::new(x.len());
+        for i in 0..x.len() {
+            for j in 0..i {
+                let (si, sj) = (shifted(&x[i]), shifted(&x[j]));
+                if primary(&x[i]) == primary(&x[j]) || (si.is_some() && si == sj) {
+                    uf.union(i as u32, j as u32);
+                }
+            }
+        }
+        let mut smallest = vec![u32::MAX; x.len()];
+        for i in 0..x.len() as u32 {
+            let r = uf.find(i) as usize;
+            smallest[r] = smallest[r].min(i);
+        }
+        let reference: Vec<u32> = (0..x.len() as u32)
+            .map(|i| smallest[uf.find(i) as usize])
+            .collect();
+        // Some sites are joined through a shifted cell only (the union–find path is taken).
+        let by_primary = |i: usize| (0..=i).find(|&j| primary(&x[j]) == primary(&x[i]));
+        assert!((0..x.len()).any(|i| by_primary(i) != Some(reference[i] as usize)));
+        for chunks in [1, 2, 3, 7, 64] {
+            assert_eq!(
+                sites_within(&x, tol, b, chunks),
+                reference,
+                "{chunks} chunks"
+            );
         }
     }
 
