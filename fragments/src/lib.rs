@@ -211,16 +211,27 @@ pub fn define(b: &Breakup, o: &Options) -> Result<Fragments, BreakupError> {
         .tolerance
         .unwrap_or_else(|| ties::tolerance_within(bounds));
     let site = ties::sites_within(b.initial, tol, bounds, cells::chunks(b.initial.len()));
-    let contacts = ties::contacts(b.elements, &site);
-    let (uneroded, broken_faces) =
-        pools::uneroded(n, b.alive, &contacts, b.current, o.dmax, o.rule);
-    let eroded = pools::eroded(n, b.erosion_time, b.alive, &contacts, o.dt_group);
-    let volume: Vec<f64> = b
-        .elements
-        .par_iter()
-        .map(|c| element::volume(b.initial, c))
-        .collect();
-
+    let ties = ties::matched(b.elements, &site, |c| ties::Tie {
+        a: c.a,
+        b: c.b,
+        broken: c.broken(b.current, o.dmax, o.rule),
+    });
+    drop(site);
+    // The two pools and the element volumes are independent.
+    let ((uneroded, broken_faces), (eroded, volume)) = rayon::join(
+        || pools::uneroded(n, b.alive, &ties),
+        || {
+            rayon::join(
+                || pools::eroded(n, b.erosion_time, b.alive, &ties, o.dt_group),
+                || {
+                    b.elements
+                        .par_iter()
+                        .map(|c| element::volume(b.initial, c))
+                        .collect::<Vec<f64>>()
+                },
+            )
+        },
+    );
     let groups: Vec<(Pool, Vec<u32>)> = uneroded
         .into_iter()
         .map(|g| (Pool::Uneroded, g))
@@ -253,7 +264,7 @@ pub fn define(b: &Breakup, o: &Options) -> Result<Fragments, BreakupError> {
         ungrouped_mass: ungrouped.iter().fold(0.0, |a, &e| a + b.mass[e as usize]),
         ungrouped,
         model_mass: b.mass.iter().fold(0.0, |a, m| a + m),
-        faces: contacts.len(),
+        faces: ties.len(),
         broken_faces,
         fragments,
     })

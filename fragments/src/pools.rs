@@ -2,24 +2,18 @@
 //! faces (§5.3.2.3), eroded elements grouped by erosion time and initial connectivity
 //! (§5.3.2.2, eqs. 5.5–5.7).
 
-use crate::ties::{Contact, FaceRule};
+use crate::ties::Tie;
 use crate::union_find::UnionFind;
 
 /// Connected components of the alive elements over unbroken faces, each a sorted element
-/// list, ordered by their smallest element.
-pub fn uneroded(
-    n: usize,
-    alive: &[bool],
-    contacts: &[Contact],
-    current: &[[f64; 3]],
-    dmax: f64,
-    rule: FaceRule,
-) -> (Vec<Vec<u32>>, usize) {
+/// list, ordered by their smallest element, and the number of broken faces between alive
+/// elements.
+pub fn uneroded(n: usize, alive: &[bool], ties: &[Tie]) -> (Vec<Vec<u32>>, usize) {
     let mut uf = UnionFind::new(n);
     let mut broken = 0;
-    for c in contacts {
+    for c in ties {
         if alive[c.a as usize] && alive[c.b as usize] {
-            if c.broken(current, dmax, rule) {
+            if c.broken {
                 broken += 1;
             } else {
                 uf.union(c.a, c.b);
@@ -51,7 +45,7 @@ pub fn eroded(
     n: usize,
     erosion_time: &[Option<f64>],
     alive: &[bool],
-    contacts: &[Contact],
+    ties: &[Tie],
     dt: f64,
 ) -> Vec<(f64, Vec<u32>)> {
     let mut pool: Vec<(f64, u32)> = (0..n as u32)
@@ -70,7 +64,7 @@ pub fn eroded(
         window[e as usize] = j as u32;
     }
     let mut uf = UnionFind::new(n);
-    for c in contacts {
+    for c in ties {
         let (wa, wb) = (window[c.a as usize], window[c.b as usize]);
         if wa != u32::MAX && wa == wb {
             uf.union(c.a, c.b);
@@ -122,13 +116,12 @@ mod tests {
         assert_eq!(window_starts(&[], 0.1), Vec::<f64>::new());
     }
 
-    fn chain(n: u32) -> Vec<Contact> {
+    fn chain(n: u32) -> Vec<Tie> {
         (0..n - 1)
-            .map(|e| Contact {
+            .map(|e| Tie {
                 a: e,
                 b: e + 1,
-                pairs: [(0, 0); 4],
-                n: 0,
+                broken: false,
             })
             .collect()
     }

@@ -157,6 +157,23 @@ pub struct Contact {
 /// sites (collapsed by degeneracy) are not faces. Contacts come out ordered by smallest site,
 /// then by element.
 pub fn contacts(elements: &[[u32; 8]], site: &[u32]) -> Vec<Contact> {
+    matched(elements, site, |c| c)
+}
+
+/// A face shared by two elements at t = 0 and whether it is broken at the hand-off time.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Tie {
+    pub a: u32,
+    pub b: u32,
+    pub broken: bool,
+}
+
+/// [`contacts`] mapped by `f` as they are matched (in parallel), in the same order.
+pub(crate) fn matched<T: Send>(
+    elements: &[[u32; 8]],
+    site: &[u32],
+    f: impl Fn(Contact) -> T + Sync,
+) -> Vec<T> {
     let (site, n_sites) = dense(site);
     let site = &site[..];
     let mut keys = vec![[0u32; 4]; 6 * elements.len()];
@@ -184,7 +201,7 @@ pub fn contacts(elements: &[[u32; 8]], site: &[u32]) -> Vec<Contact> {
         }
     }
     // Buckets are matched in parallel in fixed runs of sites, collected in site order.
-    let (keys, bucket) = (&keys, &bucket);
+    let (keys, bucket, f) = (&keys, &bucket, &f);
     start
         .par_windows(2)
         .with_min_len(4096)
@@ -197,12 +214,12 @@ pub fn contacts(elements: &[[u32; 8]], site: &[u32]) -> Vec<Contact> {
                         return None;
                     }
                     let (pairs, n) = pairs(elements, site, ea, (fa % 6) as u8, eb, (fb % 6) as u8);
-                    Some(Contact {
+                    Some(f(Contact {
                         a: ea,
                         b: eb,
                         pairs,
                         n,
-                    })
+                    }))
                 })
             })
         })
