@@ -68,7 +68,9 @@ pub fn properties(
     } else {
         (xp / n, vp / n)
     };
-    let mut inertia = Matrix3::zeros();
+    // Σ m_n (|r|² 1 − r rᵀ), accumulated on the six distinct entries (xx, yy, zz, xy, yz,
+    // xz) in the operations of the full matrix form: the off-diagonal term 0·|r|² − r_i r_j.
+    let mut inertia = [0.0; 6];
     let mut l = Vector3::zeros();
     for &e in elements {
         let e = e as usize;
@@ -76,10 +78,21 @@ pub fn properties(
         for &node in &conn[e] {
             let r = Vector3::from(current[node as usize]) - xm;
             let w = Vector3::from(velocity[node as usize]) - vm;
-            inertia += mn * (Matrix3::identity() * r.dot(&r) - r * r.transpose());
+            let d = r.dot(&r);
+            let z = 0.0 * d;
+            for (i, (a, b)) in [(0, 0), (1, 1), (2, 2), (0, 1), (1, 2), (0, 2)]
+                .into_iter()
+                .enumerate()
+            {
+                inertia[i] += mn * (if a == b { d } else { z } - r[a] * r[b]);
+            }
             l += mn * r.cross(&w);
         }
     }
+    let inertia = Matrix3::new(
+        inertia[0], inertia[3], inertia[5], inertia[3], inertia[1], inertia[4], inertia[5],
+        inertia[4], inertia[2],
+    );
     let omega = pseudo_inverse_apply(&inertia, &l);
     let (centre, velocity) = match average {
         Average::Mass => (xm, vm),
