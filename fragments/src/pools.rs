@@ -20,8 +20,8 @@ pub fn uneroded(n: usize, alive: &[bool], ties: &[Tie]) -> (Vec<Vec<u32>>, usize
             }
         }
     }
-    let members = (0..n as u32).filter(|&e| alive[e as usize]);
-    (components(&mut uf, members), broken)
+    let members: Vec<u32> = (0..n as u32).filter(|&e| alive[e as usize]).collect();
+    (components(&mut uf, &members, &mut vec![u32::MAX; n]), broken)
 }
 
 /// Start times t_j^GE of the erosion windows (thesis eq. 5.7): t_1 the earliest erosion time,
@@ -70,36 +70,45 @@ pub fn eroded(
             uf.union(c.a, c.b);
         }
     }
+    // The windows are runs of the time-ordered pool.
     let mut out = Vec::new();
+    let mut slot = vec![u32::MAX; n];
+    let mut rest = &pool[..];
     for (j, &start) in starts.iter().enumerate() {
-        let members = pool
+        let len = rest
             .iter()
-            .map(|p| p.1)
-            .filter(|&e| window[e as usize] == j as u32);
-        for comp in components(&mut uf, members) {
+            .position(|p| window[p.1 as usize] != j as u32)
+            .unwrap_or(rest.len());
+        let mut members: Vec<u32> = rest[..len].iter().map(|p| p.1).collect();
+        members.sort_unstable();
+        rest = &rest[len..];
+        for comp in components(&mut uf, &members, &mut slot) {
             out.push((start, comp));
         }
     }
     out
 }
 
-/// Groups `members` by their union–find root; each group sorted, groups ordered by their
-/// smallest member.
-fn components(uf: &mut UnionFind, members: impl Iterator<Item = u32>) -> Vec<Vec<u32>> {
-    let mut tagged: Vec<(u32, u32)> = members.map(|e| (uf.find(e), e)).collect();
-    tagged.sort_unstable();
+/// Groups `members` (ascending) by their union–find root, in one pass: each group ascending,
+/// the groups in the order of their smallest member. `slot` (one entry per element, all
+/// `u32::MAX`) maps a root to its group while the pass runs and is left as it came.
+fn components(uf: &mut UnionFind, members: &[u32], slot: &mut [u32]) -> Vec<Vec<u32>> {
     let mut groups: Vec<Vec<u32>> = Vec::new();
-    let mut last = u32::MAX;
-    for (r, e) in tagged {
-        if r != last || groups.is_empty() {
-            groups.push(Vec::new());
-            last = r;
-        }
-        if let Some(g) = groups.last_mut() {
-            g.push(e);
+    let mut roots = Vec::new();
+    for &e in members {
+        let r = uf.find(e) as usize;
+        match groups.get_mut(slot[r] as usize) {
+            Some(g) => g.push(e),
+            None => {
+                slot[r] = groups.len() as u32;
+                roots.push(r);
+                groups.push(vec![e]);
+            }
         }
     }
-    groups.sort_unstable_by_key(|g| g[0]);
+    for r in roots {
+        slot[r] = u32::MAX;
+    }
     groups
 }
 
