@@ -21,7 +21,10 @@ pub fn uneroded(n: usize, alive: &[bool], ties: &[Tie]) -> (Vec<Vec<u32>>, usize
         }
     }
     let members: Vec<u32> = (0..n as u32).filter(|&e| alive[e as usize]).collect();
-    (components(&mut uf, &members, &mut vec![u32::MAX; n]), broken)
+    (
+        components(&mut uf, &members, &mut vec![u32::MAX; n]),
+        broken,
+    )
 }
 
 /// Start times t_j^GE of the erosion windows (thesis eq. 5.7): t_1 the earliest erosion time,

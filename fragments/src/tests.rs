@@ -267,3 +267,61 @@ fn one_and_two_threads_give_the_same_fragments_bit_for_bit() {
     assert!(one.fragments.len() > 10);
     assert_eq!(one, two);
 }
+
+#[test]
+fn a_grid_large_enough_for_parallel_chunks_gives_the_same_fragments_on_1_2_and_3_threads() {
+    // An exploded 30 × 30 × 25 grid of 0.1 m cubes (22,500 elements, 180,000 nodes: several
+    // node chunks for the sites and face chunks for the buckets), cut into 2 × 2 × 2 blocks by
+    // 10 mm gaps, every 97th element eroded at one of 3 times (no two of them share a face).
+    // By construction: 8 un-eroded fragments and one per eroded element.
+    let (nx, ny, nz) = (30, 30, 25);
+    let corner = [
+        [0, 0, 0],
+        [1, 0, 0],
+        [1, 1, 0],
+        [0, 1, 0],
+        [0, 0, 1],
+        [1, 0, 1],
+        [1, 1, 1],
+        [0, 1, 1],
+    ];
+    let mut c = Case::new(0);
+    for k in 0..nz {
+        for j in 0..ny {
+            for i in 0..nx {
+                let e = c.elements.len();
+                let b = c.initial.len() as u32;
+                let block = [i >= nx / 2, j >= ny / 2, k >= nz / 2];
+                for d in corner {
+                    let x = [i + d[0], j + d[1], k + d[2]].map(|v| v as f64 * 0.1);
+                    c.initial.push(x);
+                    c.current
+                        .push([0, 1, 2].map(|q| x[q] + if block[q] { 0.01 } else { 0.0 }));
+                    c.velocity
+                        .push([0, 1, 2].map(|q| if block[q] { 10.0 } else { 0.0 } + 0.01 * x[q]));
+                }
+                c.elements
+                    .push([b, b + 1, b + 2, b + 3, b + 4, b + 5, b + 6, b + 7]);
+                c.mass.push(2.5);
+                c.part.push(1);
+                c.alive.push(e % 97 != 0);
+                c.erosion_time
+                    .push((e % 97 == 0).then_some((e % 3) as f64 * 1e-4));
+            }
+        }
+    }
+    let run = |threads| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(|| c.run(&Options::default()))
+    };
+    let one = run(1);
+    let eroded = c.alive.iter().filter(|a| !**a).count();
+    assert_eq!(eroded, 232);
+    assert_eq!(one.fragments.len(), 8 + eroded);
+    conserved(&one, c.elements.len());
+    assert_eq!(run(2), one);
+    assert_eq!(run(3), one);
+}

@@ -4,6 +4,7 @@
 
 use crate::cells;
 use rayon::prelude::*;
+use std::sync::atomic::{AtomicU32, Ordering};
 
 /// The six faces of an 8-node solid (LS-DYNA node order), as local node indices.
 pub const FACES: [[usize; 4]; 6] = [
@@ -182,24 +183,7 @@ pub(crate) fn matched<T: Send>(
             *key = face_key(loc.map(|l| site[c[l] as usize]));
         }
     });
-    let mut start = vec![0u32; n_sites + 1];
-    for k in &keys {
-        if k[0] != u32::MAX {
-            start[k[0] as usize + 1] += 1;
-        }
-    }
-    for i in 1..start.len() {
-        start[i] += start[i - 1];
-    }
-    let mut fill = start.clone();
-    let mut bucket = vec![0u32; start[n_sites] as usize];
-    for (i, k) in keys.iter().enumerate() {
-        if k[0] != u32::MAX {
-            let slot = &mut fill[k[0] as usize];
-            bucket[*slot as usize] = i as u32;
-            *slot += 1;
-        }
-    }
+    let (start, bucket) = buckets(&keys, n_sites);
     // Buckets are matched in parallel in fixed runs of sites, collected in site order.
     let (keys, bucket, f) = (&keys, &bucket, &f);
     start
@@ -224,6 +208,56 @@ pub(crate) fn matched<T: Send>(
             })
         })
         .collect()
+}
+
+/// The faces with at least 3 distinct sites in a counting sort by smallest site: the start
+/// of each site's run (and the end of the last) and the face indices in those runs, each
+/// run ascending. The faces are counted and placed in chunks in parallel: a prefix over
+/// (site, chunk) gives each chunk its slots in every run, so the order is the sequential
+/// sort's whatever the chunks.
+fn buckets(keys: &[[u32; 4]], n_sites: usize) -> (Vec<u32>, Vec<u32>) {
+    // One chunk per thread, at most 8 (each holds a count per site).
+    let chunks = rayon::current_num_threads()
+        .min(8)
+        .min(keys.len() >> 16)
+        .max(1);
+    let size = keys.len().div_ceil(chunks).max(1);
+    let mut slots: Vec<Vec<u32>> = keys
+        .par_chunks(size)
+        .map(|ks| {
+            let mut count = vec![0u32; n_sites];
+            for k in ks.iter().filter(|k| k[0] != u32::MAX) {
+                count[k[0] as usize] += 1;
+            }
+            count
+        })
+        .collect();
+    let mut start = vec![0u32; n_sites + 1];
+    let mut next = 0u32;
+    for s in 0..n_sites {
+        start[s] = next;
+        for count in slots.iter_mut() {
+            let c = count[s];
+            count[s] = next;
+            next += c;
+        }
+    }
+    start[n_sites] = next;
+    let bucket: Vec<AtomicU32> = (0..next).map(|_| AtomicU32::new(0)).collect();
+    keys.par_chunks(size)
+        .zip(slots.par_iter_mut())
+        .enumerate()
+        .for_each(|(c, (ks, slot))| {
+            for (j, k) in ks.iter().enumerate().filter(|(_, k)| k[0] != u32::MAX) {
+                let p = &mut slot[k[0] as usize];
+                bucket[*p as usize].store((c * size + j) as u32, Ordering::Relaxed);
+                *p += 1;
+            }
+        });
+    (
+        start,
+        bucket.into_iter().map(AtomicU32::into_inner).collect(),
+    )
 }
 
 /// The sites renumbered 0, 1, … in their order, and how many there are: the face buckets are
