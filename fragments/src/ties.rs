@@ -276,8 +276,18 @@ fn dense(site: &[u32]) -> (Vec<u32>, usize) {
 }
 
 /// Sorted distinct sites of a face, padded with `u32::MAX`; all `u32::MAX` when fewer than 3.
-fn face_key(mut k: [u32; 4]) -> [u32; 4] {
-    k.sort_unstable();
+/// Sorted by the 5-comparator network for 4 inputs (Knuth, TAOCP vol. 3 §5.3.4), without
+/// branches.
+fn face_key(k: [u32; 4]) -> [u32; 4] {
+    let mut k = k;
+    for (a, b) in [(0, 1), (2, 3), (0, 2), (1, 3), (1, 2)] {
+        let (lo, hi) = (k[a].min(k[b]), k[a].max(k[b]));
+        k[a] = lo;
+        k[b] = hi;
+    }
+    if k[0] != k[1] && k[1] != k[2] && k[2] != k[3] {
+        return k;
+    }
     let mut key = [u32::MAX; 4];
     let mut m = 0;
     for i in 0..4 {
@@ -520,6 +530,22 @@ mod tests {
                 reference,
                 "{chunks} chunks"
             );
+        }
+    }
+
+    #[test]
+    fn face_keys_are_the_sorted_distinct_sites_of_every_corner_tuple() {
+        // All 5⁴ tuples of sites 0..5 against a set-based reference.
+        for t in 0..625u32 {
+            let k = [t % 5, t / 5 % 5, t / 25 % 5, t / 125];
+            let set: std::collections::BTreeSet<u32> = k.iter().copied().collect();
+            let mut want = [u32::MAX; 4];
+            if set.len() >= 3 {
+                for (w, s) in want.iter_mut().zip(&set) {
+                    *w = *s;
+                }
+            }
+            assert_eq!(face_key(k), want, "{k:?}");
         }
     }
 
