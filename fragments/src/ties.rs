@@ -42,18 +42,8 @@ pub(crate) fn sites_within(
     // Cells per axis; keys pack into one u64 when each axis needs at most 21 bits.
     let packed = (0..3).all(|k| (hi[k] - lo[k]) / tol + 2.0 < (1u64 << 21) as f64);
     let scaled = move |p: &[f64; 3]| [0, 1, 2].map(|k| (p[k] - lo[k]) / tol);
-    // Scaled coordinates are ≥ 0, so truncation is the floor (and `as` avoids a libm call).
-    let near = move |q: &[f64; 3]| {
-        q.iter().any(|&q| {
-            let y = q + 0.5;
-            let f = if packed {
-                y - (y as u64) as f64
-            } else {
-                y.fract()
-            };
-            !(0.25..=0.75).contains(&f)
-        })
-    };
+    // Within a quarter cell of a boundary: the fraction of q + ½ outside [¼, ¾] (NaN too).
+    let near = |f: [f64; 3]| f.iter().fold(false, |n, f| n | !(0.25..=0.75).contains(f));
     // The shifted cell of a near-boundary node is its primary cell less, on each axis, 0 or 1
     // (⌊q + ½⌋ − ⌊q⌋ for q ≥ 0): the shift code holds these three bits and bit 3 set.
     let code = |d: [bool; 3]| 8 | u8::from(d[0]) | u8::from(d[1]) << 1 | u8::from(d[2]) << 2;
@@ -64,11 +54,14 @@ pub(crate) fn sites_within(
             initial,
             chunks,
             |p| {
+                // Scaled coordinates are ≥ 0 and below 2²¹, so the signed conversion truncates
+                // to the floor as the unsigned one would (NaN to 0), in fewer instructions.
                 let q = scaled(p);
-                let (a, b) = (q.map(|v| (v + 0.5) as u64), q.map(|v| v as u64));
+                let y = q.map(|v| v + 0.5);
+                let (a, b) = (y.map(|v| v as i64), q.map(|v| v as i64));
                 (
-                    pack(a),
-                    if near(&q) {
+                    pack(a.map(|v| v as u64)),
+                    if near([0, 1, 2].map(|k| y[k] - a[k] as f64)) {
                         code([0, 1, 2].map(|k| a[k] != b[k]))
                     } else {
                         0
@@ -91,7 +84,7 @@ pub(crate) fn sites_within(
                 );
                 (
                     a,
-                    if near(&q) {
+                    if near(q.map(|v| (v + 0.5).fract())) {
                         code([0, 1, 2].map(|k| a[k] != b[k]))
                     } else {
                         0
