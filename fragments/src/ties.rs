@@ -306,17 +306,17 @@ fn pairs(
 ) -> ([(u32, u32); 4], u8) {
     let na = FACES[fa as usize].map(|l| elements[a as usize][l]);
     let nb = FACES[fb as usize].map(|l| elements[b as usize][l]);
+    let (sa, sb) = (na.map(|x| site[x as usize]), nb.map(|y| site[y as usize]));
     let mut out = [(0, 0); 4];
+    let mut taken = [0; 4];
     let mut n = 0;
-    for &x in &na {
-        if out[..n]
-            .iter()
-            .any(|&(p, _)| site[p as usize] == site[x as usize])
-        {
+    for (&x, &s) in na.iter().zip(&sa) {
+        if taken[..n].contains(&s) {
             continue;
         }
-        if let Some(&y) = nb.iter().find(|&&y| site[y as usize] == site[x as usize]) {
-            out[n] = (x, y);
+        if let Some(j) = sb.iter().position(|&t| t == s) {
+            out[n] = (x, nb[j]);
+            taken[n] = s;
             n += 1;
         }
     }
