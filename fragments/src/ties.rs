@@ -96,27 +96,20 @@ pub(crate) fn sites_within(
     }
 }
 
-/// Bounding box of the nodes, in fixed chunks (min and max do not depend on the order).
+/// Bounding box of the nodes, in fixed chunks. A coordinate replaces the running bound only
+/// when strictly beyond it (one `minsd`/`maxsd` each; NaN never does, and on a tie of +0 and
+/// −0 the leftmost stays, whatever the split).
 pub(crate) fn bounds(x: &[[f64; 3]]) -> ([f64; 3], [f64; 3]) {
     let empty = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
-    x.par_chunks(1 << 14)
-        .map(|c| {
-            c.iter().fold(empty, |(lo, hi), p| {
-                (
-                    [0, 1, 2].map(|k| lo[k].min(p[k])),
-                    [0, 1, 2].map(|k| hi[k].max(p[k])),
-                )
-            })
-        })
-        .reduce(
-            || empty,
-            |a, b| {
-                (
-                    [0, 1, 2].map(|k| a.0[k].min(b.0[k])),
-                    [0, 1, 2].map(|k| a.1[k].max(b.1[k])),
-                )
-            },
+    let join = |(lo, hi): ([f64; 3], [f64; 3]), (a, b): ([f64; 3], [f64; 3])| {
+        (
+            [0, 1, 2].map(|k| if a[k] < lo[k] { a[k] } else { lo[k] }),
+            [0, 1, 2].map(|k| if b[k] > hi[k] { b[k] } else { hi[k] }),
         )
+    };
+    x.par_chunks(1 << 14)
+        .map(|c| c.iter().fold(empty, |acc, p| join(acc, (*p, *p))))
+        .reduce(|| empty, join)
 }
 
 /// Default coincidence tolerance: 1e-6 of the model's bounding-box diagonal \[m\].
