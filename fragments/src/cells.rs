@@ -130,9 +130,10 @@ fn scan<K: Copy + Eq + Hash>(
     cells: &impl Fn(&[f64; 3]) -> (K, u8),
     shift: &impl Fn(K, u8) -> K,
 ) -> Part<K> {
-    // Sized for a mesh of 8-node elements on their own nodes (8 copies per site); grows
-    // when there are more sites.
-    let mut primary: Table<K, (u32, u8)> = table(x.len() / 8);
+    // Sized for a mesh of 8-node elements on their own nodes (8 copies per site, and the
+    // sites on the chunk's faces: 1/64 more, so that a block of 30 layers or more does not
+    // rehash near its end); grows when there are more sites.
+    let mut primary: Table<K, (u32, u8)> = table(x.len() / 8 + x.len() / 64);
     let mut links: Vec<(K, u32)> = Vec::with_capacity(x.len() / 8);
     // The cells of a block are computed before its look-ups, which then overlap in memory.
     let mut block: Vec<(K, u8)> = Vec::with_capacity(BLOCK);
