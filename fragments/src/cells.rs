@@ -39,9 +39,13 @@ struct Part<K> {
     pairs: Vec<(u32, u32)>,
 }
 
-/// One chunk per thread, each of at least [`MIN_CHUNK`] nodes.
+/// One chunk per thread, at most 8 (chunk c looks its first nodes up in the c tables before
+/// it), each of at least [`MIN_CHUNK`] nodes.
 pub fn chunks(nodes: usize) -> usize {
-    rayon::current_num_threads().min(nodes / MIN_CHUNK).max(1)
+    rayon::current_num_threads()
+        .min(8)
+        .min(nodes / MIN_CHUNK)
+        .max(1)
 }
 
 /// Sites from `cells(p) = (k, code)`: the primary cell `k` of node p and its shift code, 0 if
