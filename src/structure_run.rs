@@ -84,18 +84,18 @@ fn fluid_line(load: &Loading, s: &Solver) -> Option<String> {
     };
     let b = c.budget(s);
     Some(format!(
-        "  fluid {:.4e} J of {:.4e} J  out of the grid {:.4e} J  work on the walls {:.4e} J  swept {:.3e} J  floors {:.2e} J  opened {:.2e} J  residuals: fluid {:.1e} interface {:.1e} total {:.1e}  fluid steps {}",
+        "  fluid {:.4e} J of {:.4e} J  out of the grid {:.4e} J  work on the walls {:.4e} J  banked {:.3e} J  floors {:.2e} J  residuals: fluid {:.1e} interface {:.1e} total {:.1e}  fluid steps {}  rebuilds {}",
         b.fluid,
         b.fluid_initial,
         b.boundary,
         b.work_on_walls,
-        b.swept,
+        b.banked,
         b.floors,
-        b.opened,
         b.relative(b.fluid_residual()),
         b.relative(b.interface_residual()),
         b.relative(b.total_residual()),
-        c.exchange.fluid_steps
+        c.exchange.fluid_steps,
+        c.exchange.rebuilds
     ))
 }
 

@@ -285,8 +285,8 @@ fn spc_cards_debris_cannot_honour_are_refused_with_their_file_and_line() {
 /// The euler tier on a deck: the deck slab 0.4 m above a 1 kg TNT cube, a 0.1 m grid from the
 /// ground to 0.3 m beyond the slab, to 0.6 ms. As on a generated magazine
 /// (`tests/euler_run.rs`): all the TNT is in the grid and the fluid's energy budget closes
-/// (its energy less what left it through the open faces, the walls and the swept volume, less
-/// floors and opened cells, is its initial energy); the fluid did work on the slab.
+/// (its energy and its cells' banks, less what left it through the open faces and the walls,
+/// less floors, is its initial energy); the fluid did work on the slab.
 #[test]
 fn a_deck_under_euler_charges_closes_its_fluid_budget() {
     let dir = tempfile::tempdir().unwrap();

@@ -42,8 +42,8 @@ fn an_euler_run_closes_its_fluid_budget_and_resumes_with_the_same_bytes() {
     // Half of the scene's 160 kg in the half model's grid, to the charge's mass scaling.
     let tnt = f["tnt_in_grid_kg"].as_f64().unwrap();
     assert!((tnt - 80.0).abs() < 1e-9, "{tnt}");
-    // Conservation: the fluid's energy less what left it through the open faces, the walls
-    // and the swept volume, less floors and opened cells, is its initial energy.
+    // Conservation: the fluid's energy and its cells' banks, less what left it through the
+    // open faces and the walls, less floors, is its initial energy.
     let r = f["relative_residual"]["fluid"].as_f64().unwrap();
     assert!(r < 1e-11, "{f}");
     let e = &f["energy_j"];

@@ -1,12 +1,21 @@
-//! The structure inside the fluid grid: which cells it occupies, how fast it moves there, and
-//! the impulse the fluid gives it through each wall face. Filled and read by the coupling
-//! driver ([`crate::fsi`]); the sweeps ([`super::sweep`]) treat a face between a fluid cell
-//! and a solid cell as a wall moving with the solid (`docs/theory/euler.md`, "Coupling").
+//! The structure inside the fluid grid: which cells it occupies, how fast it moves there, the
+//! impulse the fluid gives it through each wall face, and what each wall face convected into
+//! the volume its wall swept (a bank per solid cell). Filled and read by the coupling driver
+//! ([`crate::fsi`]); the sweeps ([`super::sweep`]) treat a face between a fluid cell and a
+//! solid cell as a wall moving with the solid (`docs/theory/euler.md`, "Coupling").
 
 use super::sweep::Line;
 
-/// The solid cells of a coupled grid and the wall impulses of the steps since the last
-/// [`Walls::take`].
+/// Components of a bank: air mass, products mass \[kg\], momentum x, y, z \[N·s\], energy \[J\],
+/// α-volume (products volume fraction × volume) and gas volume \[m³\].
+pub const BANK: usize = 8;
+/// Index of the α-volume in a bank.
+pub const BANK_ALPHA: usize = 6;
+/// Index of the gas volume in a bank.
+pub const BANK_VOLUME: usize = 7;
+
+/// The solid cells of a coupled grid, the wall impulses of the steps since the last
+/// [`Walls::take`], and the banks of the solid cells.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Walls {
     /// Per cell: occupied by the structure.
@@ -17,20 +26,11 @@ pub struct Walls {
     /// `impulse[a][c]`: the impulse on the structure through the low face of cell `c` along
     /// axis `a` (the face between `c − stride_a` and `c`), signed along `+a` \[N·s\].
     pub impulse: [Vec<f64>; 3],
-    /// What the wall faces convected out of the fluid into the volume the walls swept (the
-    /// transpiration condition keeps the walls in place), since the start.
-    pub outflow: Outflow,
-}
-
-/// Mass, momentum and energy convected through the wall faces, leaving the fluid.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct Outflow {
-    /// \[kg\]
-    pub mass: f64,
-    /// \[N·s\]
-    pub momentum: [f64; 3],
-    /// \[J\] (besides the work on the walls)
-    pub energy: f64,
+    /// Per cell: the gas the cell holds while solid (components [`BANK`]): what its wall faces
+    /// convected out of the fluid into the volume their walls swept (the transpiration
+    /// condition keeps a wall at its face), and the content of the cell when it turned solid.
+    /// Zero in fluid cells.
+    pub bank: Vec<[f64; BANK]>,
 }
 
 /// The wall results of one swept line, or of all lines of a sweep.
@@ -38,8 +38,9 @@ pub struct Outflow {
 pub struct LineWalls {
     /// `(cell, impulse [N·s])`, the cell on the high side of the face.
     pub impulses: Vec<(usize, f64)>,
-    /// Mass, momentum in sweep order, energy convected out \[kg, N·s, J\].
-    pub outflow: [f64; 5],
+    /// `(solid cell, amounts)`: what one wall face convected into the bank of its solid cell
+    /// (momentum in sweep order: normal, then the two transverse components).
+    pub banked: Vec<(usize, [f64; BANK])>,
 }
 
 impl Walls {
@@ -49,7 +50,7 @@ impl Walls {
             solid: vec![false; cells],
             velocity: vec![[0.0; 3]; cells],
             impulse: std::array::from_fn(|_| vec![0.0; cells]),
-            outflow: Outflow::default(),
+            bank: vec![[0.0; BANK]; cells],
         }
     }
 
@@ -85,13 +86,17 @@ impl Walls {
         out: &mut LineWalls,
     ) {
         for f in 1..n {
+            let (sl, sr) = (line.solid[f + 1], line.solid[f + 2]);
+            if sl == sr {
+                continue;
+            }
             let j = line.wall_impulse[f];
             if j != 0.0 {
                 out.impulses.push((cells(f), j * area));
             }
-        }
-        for (o, x) in out.outflow.iter_mut().zip(line.wall_outflow) {
-            *o += x * area;
+            let solid = if sr { cells(f) } else { cells(f - 1) };
+            out.banked
+                .push((solid, line.wall_bank[f].map(|x| x * area)));
         }
     }
 
@@ -100,16 +105,32 @@ impl Walls {
         for &(c, j) in &lines.impulses {
             self.impulse[axis][c] += j;
         }
-        let o = &lines.outflow;
-        self.outflow.mass += o[0];
-        for t in 0..3 {
-            self.outflow.momentum[(axis + t) % 3] += o[1 + t];
+        for (c, o) in &lines.banked {
+            let b = &mut self.bank[*c];
+            b[0] += o[0];
+            b[1] += o[1];
+            for t in 0..3 {
+                b[2 + (axis + t) % 3] += o[2 + t];
+            }
+            for v in 5..BANK {
+                b[v] += o[v];
+            }
         }
-        self.outflow.energy += o[4];
     }
 
     /// The accumulated impulse through the low face of `cell` along `axis`, reset to zero.
     pub fn take(&mut self, axis: usize, cell: usize) -> f64 {
         std::mem::take(&mut self.impulse[axis][cell])
+    }
+
+    /// The sum of the banks, in cell order.
+    pub fn banked(&self) -> [f64; BANK] {
+        let mut t = [0.0; BANK];
+        for b in &self.bank {
+            for (s, x) in t.iter_mut().zip(b) {
+                *s += x;
+            }
+        }
+        t
     }
 }

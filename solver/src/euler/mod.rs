@@ -28,7 +28,7 @@ pub mod sweep;
 
 pub use boundaries::Boundary;
 pub use burn::{Burn, Charge, Shape};
-pub use coupling_walls::{LineWalls, Outflow, Walls};
+pub use coupling_walls::{LineWalls, Walls, BANK, BANK_ALPHA, BANK_VOLUME};
 pub use grid::{Axis, Geometry, Grid};
 pub use mixture::Mixture;
 pub use reconstruction::Limiter;
@@ -209,7 +209,8 @@ impl Euler {
         }
     }
 
-    fn burn_fraction(&self, c: usize) -> f64 {
+    /// The burn fraction of cell `c` now (1 without a burning charge).
+    pub fn burn_fraction(&self, c: usize) -> f64 {
         self.burn.as_ref().map_or(1.0, |b| b.fraction(c, self.time))
     }
 
@@ -263,7 +264,8 @@ impl Euler {
 
     /// The largest stable step: `cfl / max_cells max_axes (|u_a| + c)/Δx_a`, and while a
     /// charge burns at most `cfl · h / D` so that the burn front crosses a cell in no fewer
-    /// than one step.
+    /// than one step. The solid cells of a coupled grid are skipped (their columns keep the last
+    /// state they had as fluid cells, which no flux reads).
     pub fn stable_dt(&self) -> f64 {
         let [nx, ny, nz] = self.grid.shape();
         let spherical = self.grid.geometry == Geometry::Spherical;
@@ -277,6 +279,7 @@ impl Euler {
         });
         let cols = &self.fields.columns;
         let inv_h: [&[f64]; 3] = std::array::from_fn(|a| &self.geometry[a].inv_widths[..]);
+        let solid = self.walls.as_ref().map(|w| &w.solid[..]);
         let rate = (0..nz)
             .into_par_iter()
             .map(|k| {
@@ -287,6 +290,9 @@ impl Euler {
                 for j in 0..ny {
                     for i in 0..nx {
                         let c = i + nx * (j + ny * k);
+                        if solid.is_some_and(|s| s[c]) {
+                            continue;
+                        }
                         let u: [f64; NVAR] = std::array::from_fn(|v| cols[v][c]);
                         let burn = self.burn_fraction(c);
                         let (vel, sound) = match &last {

@@ -10,6 +10,7 @@
 //! and the floor is counted with the mass and energy it added.
 
 use super::boundaries::{fill_ghosts, Boundary};
+use super::coupling_walls::BANK;
 use super::grid::Axis;
 use super::mixture::Mixture;
 use super::reconstruction::{phase_form, predict, Limiter, Stencil};
@@ -152,9 +153,10 @@ pub struct Line {
     /// Per face: the impulse per unit transverse area on the structure through it, along the
     /// sweep axis \[N·s/m²\] (0 where the face is no wall).
     pub wall_impulse: Vec<f64>,
-    /// What the line's wall faces convected out of the fluid, per unit transverse area (mass,
-    /// momentum in sweep order, energy less the wall's work: \[kg/m², N·s/m², J/m²\]).
-    pub wall_outflow: [f64; 5],
+    /// Per face: what the wall face convected out of the fluid into the bank of its solid
+    /// cell, per unit transverse area (the [`BANK`] components, momentum in sweep order,
+    /// energy less the wall's work), zero where the face is no wall.
+    pub wall_bank: Vec<[f64; BANK]>,
 }
 
 impl Line {
@@ -184,15 +186,18 @@ impl Line {
         self.wall_velocity.resize(n + 4, 0.0);
         self.wall_impulse.clear();
         self.wall_impulse.resize(n + 1, 0.0);
-        self.wall_outflow = [0.0; 5];
+        self.wall_bank.clear();
+        self.wall_bank.resize(n + 1, [0.0; BANK]);
     }
 
     /// Splits the flux `F` of each wall face (the fixed-grid flux of the moving-wall Riemann
     /// problem, whose face state is its star state at the wall's velocity `w`:
     /// `F = [ρ*w, ρ*w² + p*, ρ*w v_t, (E* + p*) w]`) into the wall's share, the impulse `p* Δt`
     /// and the work `p* w Δt`, and what it convects into the volume the wall swept,
-    /// `F − [0, p*, 0, p* w]` (the transpiration condition: the grid keeps the wall at its initial
-    /// place). Signs: leaving the fluid towards the structure.
+    /// `(F − [0, p*, 0, p* w]) Δt`, with the α-volume `(α u)_f Δt` and the gas volume
+    /// `u_f Δt` (the transpiration condition: the wall stays at the face while it moves less
+    /// than the staircase's rebuild distance), which the solid cell banks. Signs: leaving the
+    /// fluid towards the structure.
     fn split_wall_fluxes(&mut self, n: usize, dt: f64) {
         for f in 1..n {
             let (sl, sr) = (self.solid[f + 1], self.solid[f + 2]);
@@ -210,15 +215,16 @@ impl Line {
             let p_star = flux[MOMENTUM] - w * mass;
             self.wall_impulse[f] = sign * p_star * dt;
             let out = [
-                mass,
+                flux[AIR],
+                flux[PRODUCTS],
                 flux[MOMENTUM] - p_star,
                 flux[3],
                 flux[4],
                 flux[ENERGY] - p_star * w,
+                flux[ALPHA],
+                self.fluxes[f].velocity,
             ];
-            for (o, x) in self.wall_outflow.iter_mut().zip(out) {
-                *o += sign * x * dt;
-            }
+            self.wall_bank[f] = out.map(|x| sign * x * dt);
         }
     }
 

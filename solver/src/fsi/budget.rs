@@ -3,6 +3,7 @@
 //! [`Energies`](crate::Energies)), and the interface between them.
 
 use super::{Coupling, FluidTotals};
+use crate::euler::state::ENERGY;
 use crate::solver::Solver;
 
 /// Where the energy of a coupled run is \[J\].
@@ -14,14 +15,13 @@ pub struct Budget {
     pub fluid_initial: f64,
     /// Left through the grid's boundary faces (transmissive sides; inflow negative).
     pub boundary: f64,
-    /// Convected by the wall faces into the volume the walls swept (transpiration).
-    pub swept: f64,
+    /// Held by the solid cells' banks: what the wall faces convected into the volume their
+    /// walls swept and the content of cells the structure covered, not given back yet.
+    pub banked: f64,
     /// Work of the fluid on the walls `Σ J·w`.
     pub work_on_walls: f64,
     /// Added by the fluid's positivity floors.
     pub floors: f64,
-    /// Brought into the fluid by cells that eroded elements opened.
-    pub opened: f64,
     /// The structure's `E_kin + E_int + E_hg + E_eroded` now and at its first cycle.
     pub structure: f64,
     pub structure_initial: f64,
@@ -30,12 +30,10 @@ pub struct Budget {
 }
 
 impl Budget {
-    /// `fluid − fluid₀ + boundary + swept + work on walls − floors − opened`: zero to
-    /// round-off.
+    /// `fluid + banked − fluid₀ + boundary + work on walls − floors`: zero to round-off.
     pub fn fluid_residual(&self) -> f64 {
-        self.fluid - self.fluid_initial + self.boundary + self.swept + self.work_on_walls
+        self.fluid + self.banked - self.fluid_initial + self.boundary + self.work_on_walls
             - self.floors
-            - self.opened
     }
 
     /// The structure's balance `E − E₀ − W_ext`.
@@ -49,8 +47,8 @@ impl Budget {
         self.structure_external_work - self.work_on_walls
     }
 
-    /// The whole run: `fluid + structure + boundary + swept − floors − opened` against the
-    /// start, the sum of the three residuals.
+    /// The whole run: `fluid + banked + structure + boundary − floors` against the start, the
+    /// sum of the three residuals.
     pub fn total_residual(&self) -> f64 {
         self.fluid_residual() + self.structure_residual() + self.interface_residual()
     }
@@ -76,10 +74,9 @@ impl Coupling {
             fluid: self.fluid_totals().energy,
             fluid_initial: self.initial.energy,
             boundary: stats.boundary_energy,
-            swept: self.outflow().energy,
+            banked: self.banked()[ENERGY],
             work_on_walls: self.exchange.work_on_walls,
             floors: stats.floor_energy,
-            opened: self.exchange.opened_energy,
             structure: e.total(),
             structure_initial: e.initial,
             structure_external_work: e.external_work,

@@ -3,11 +3,16 @@
 //! faces are walls moving with the structure (a ghost-fluid moving-wall condition in the flux,
 //! [`crate::euler::sweep::wall_flux`]); the impulse the fluid gives each wall face loads the
 //! element face behind it through the solver's [`PressureLoad`](crate::loads::PressureLoad)
-//! interface; eroded elements leave the staircase, so that the gas vents through them.
-//! Equations, choices and sources: `docs/theory/euler.md`, "Coupling".
+//! interface. The staircase follows the structure: it is rebuilt from the current nodal
+//! positions when a node has moved a fraction of a cell or an owning element eroded, so that
+//! the gas fills the volume the structure leaves and vents through eroded elements and the
+//! gaps between separated fragments; what the walls convected between rebuilds is banked per
+//! solid cell and given back when the cell opens ([`rebuild`]), so that mass, momentum and
+//! energy are conserved to round-off. Equations, choices and sources: `docs/theory/euler.md`,
+//! "Coupling".
 //!
 //! One coupled step: a structure step (applying the pressures of the last fluid interval), the
-//! booking of the impulse it applied, the staircase rebuilt if an owning element eroded, the
+//! booking of the impulse it applied, the staircase rebuilt if it is due, the
 //! wall velocities set from the structure's mid-step velocities `vⁿ⁺¹ᐟ²`, the fluid advanced to
 //! the structure's time (at once, or with `subcycle` only when it is a fluid step behind), and
 //! the impulses of that interval turned into the next pressures. Impulse not applied yet stays
@@ -15,6 +20,7 @@
 
 pub mod budget;
 pub mod load;
+pub mod rebuild;
 pub mod staircase;
 pub mod state;
 
@@ -24,7 +30,7 @@ pub use staircase::{Staircase, WallFace, NONE};
 
 use crate::error::SolverError;
 use crate::euler::state::{AIR, ENERGY, PRODUCTS};
-use crate::euler::{Euler, EulerError, Outflow, Walls};
+use crate::euler::{Euler, EulerError, Walls, BANK};
 use crate::solver::Solver;
 
 /// A stopped coupled run.
@@ -47,14 +53,17 @@ pub struct Exchange {
     pub impulse_lost: [f64; 3],
     /// Work of the fluid on the walls `Σ J·w` \[J\].
     pub work_on_walls: f64,
-    /// Mass and energy of cells the structure released (eroded) into the fluid \[kg, J\].
-    pub opened_mass: f64,
-    pub opened_energy: f64,
     /// Fluid steps and structure steps taken.
     pub fluid_steps: u64,
     pub structure_steps: u64,
-    /// Staircase rebuilds after erosion.
+    /// Staircase rebuilds (after erosion or motion).
     pub rebuilds: u64,
+    /// Cells the rebuilds turned solid and fluid.
+    pub cells_closed: u64,
+    pub cells_opened: u64,
+    /// Opened cells merged with their fluid neighbours (their bank was not an admissible
+    /// state of their own).
+    pub merges: u64,
 }
 
 /// Totals of the fluid cells (solid cells excluded), summed in cell order.
@@ -85,13 +94,21 @@ pub struct Coupling {
     fluid_dt: f64,
     /// The fluid cells' totals when the coupling was made.
     initial: FluidTotals,
+    /// Per node, its position at the last rebuild, NaN for the nodes of no live element then
+    /// \[m\].
+    reference: Vec<[f64; 3]>,
+    /// The staircase is rebuilt when a node has moved this far from its reference \[m\].
+    pub rebuild_distance: f64,
 }
 
 impl Coupling {
     /// Couples `euler` (its charges placed) to `solver`: the live elements become solid cells,
     /// their faces on the fluid become a pressure load of the solver.
     pub fn new(solver: &mut Solver, mut euler: Euler) -> Self {
-        let staircase = Staircase::new(&euler.grid, &solver.domain);
+        let d = &solver.domain;
+        let staircase = Staircase::new(&euler.grid, d, &d.x);
+        let reference = rebuild::reference(d);
+        let rebuild_distance = rebuild::REBUILD_FRACTION * rebuild::smallest_width(&euler.grid);
         let mut walls = Walls::new(euler.grid.len());
         for (s, o) in walls.solid.iter_mut().zip(&staircase.owner) {
             *s = *o != NONE;
@@ -113,6 +130,8 @@ impl Coupling {
             dt_prev: 0.0,
             fluid_dt: 0.0,
             initial: FluidTotals::default(),
+            reference,
+            rebuild_distance,
         };
         c.initial = c.fluid_totals();
         c
@@ -138,12 +157,7 @@ impl Coupling {
                 }
             }
         }
-        if self
-            .staircase
-            .elements
-            .iter()
-            .any(|&e| !solver.domain.alive[e as usize])
-        {
+        if self.rebuild_due(solver) {
             self.rebuild(solver);
         }
         self.set_wall_velocities(solver);
@@ -228,47 +242,6 @@ impl Coupling {
         }
     }
 
-    /// The staircase of the live elements: the cells of eroded elements open (they keep the
-    /// fluid state they had when the structure covered them: the ambient state at the start;
-    /// their mass and energy are booked as `opened`), the wall faces and loaded segments follow,
-    /// the banked impulse of segments that remain carries over.
-    fn rebuild(&mut self, solver: &mut Solver) {
-        let new = Staircase::new(&self.euler.grid, &solver.domain);
-        let cols = &self.euler.fields.columns;
-        for (c, (&old, &now)) in self.staircase.owner.iter().zip(&new.owner).enumerate() {
-            if (old == NONE) == (now == NONE) {
-                continue;
-            }
-            let v = self.euler.grid.volume(c);
-            let sign = if now == NONE { 1.0 } else { -1.0 };
-            self.exchange.opened_mass += sign * (cols[AIR][c] + cols[PRODUCTS][c]) * v;
-            self.exchange.opened_energy += sign * cols[ENERGY][c] * v;
-        }
-        let mut pending = vec![[0.0; 3]; new.segments.len()];
-        for (k, key) in self.staircase.keys.iter().enumerate() {
-            match new.keys.iter().position(|n| n == key) {
-                Some(m) => pending[m] = self.pending[k],
-                None => {
-                    for a in 0..3 {
-                        self.exchange.impulse_lost[a] += self.pending[k][a];
-                    }
-                }
-            }
-        }
-        if let Some(walls) = self.euler.walls.as_mut() {
-            for (s, o) in walls.solid.iter_mut().zip(&new.owner) {
-                *s = *o != NONE;
-            }
-        }
-        let load = &mut solver.pressures[self.load_index];
-        load.segments = new.segments.clone();
-        load.owners = new.keys.iter().map(|k| k.0).collect();
-        self.load.lock().resize(new.segments.len());
-        self.pending = pending;
-        self.staircase = new;
-        self.exchange.rebuilds += 1;
-    }
-
     /// The pressure segment `k` carries in the coming structure step \[Pa\].
     pub fn pressure(&self, k: usize) -> f64 {
         self.load
@@ -290,13 +263,13 @@ impl Coupling {
         t
     }
 
-    /// What the wall faces convected out of the fluid into the volume the walls swept since
-    /// the start (the walls stay at their initial place in the grid).
-    pub fn outflow(&self) -> Outflow {
+    /// The sum of the solid cells' banks: air and products mass \[kg\], momentum \[N·s\],
+    /// energy \[J\], α-volume and gas volume \[m³\] (see [`Walls::bank`]).
+    pub fn banked(&self) -> [f64; BANK] {
         self.euler
             .walls
             .as_ref()
-            .map(|w| w.outflow)
+            .map(|w| w.banked())
             .unwrap_or_default()
     }
 
@@ -407,9 +380,10 @@ mod tests {
         let solid = c.staircase.owner.iter().filter(|&&o| o != NONE).count();
         assert_eq!(solid, 7);
         // The corner cell opens: 3 outer faces go, the 3 faces of its neighbours towards it
-        // come: still 24 wall faces, and the opened cell brings its air (1.225 kg/m³, 1e-3 m³).
+        // come: still 24 wall faces. Its bank held no gas (the element's interior): it is
+        // merged with its three fluid neighbours, which share their air over four cells.
         assert_eq!(c.staircase.faces.len(), 24);
-        assert!((c.exchange.opened_mass - 1.225e-3).abs() < 1e-9);
+        assert_eq!((c.exchange.cells_opened, c.exchange.merges), (1, 1));
         assert!(c.staircase.keys.iter().all(|k| k.0 != 0));
     }
 }

@@ -1,9 +1,13 @@
 //! The structure seen by the fluid grid: a staircase of solid cells, the wall faces between
 //! solid and fluid cells, and the element face (segment) each wall face loads.
 //!
-//! A cell is solid when its centre lies in the bounding box of a live element (initial
-//! coordinates; exact for the axis-aligned box meshes of the magazine scenes), or when it holds
-//! the centroid of a live element that covers no cell centre (a wall thinner than a cell stays
+//! The staircase follows the structure: it is built from the nodal positions at its last
+//! rebuild (the coupling driver rebuilds it when a node has moved a fraction of a cell, or an
+//! owning element eroded). A cell is solid when its centre lies inside a live element — on the
+//! inner side of the element's six face planes, each through the face's centroid with the
+//! normal `(x₂ − x₀) × (x₃ − x₁)` of its diagonals (exact for parallelepipeds, and for any hex
+//! whose faces are planar; a warped face is replaced by that plane) — or when it holds the
+//! centroid of a live element that covers no cell centre (a wall thinner than a cell stays
 //! closed). The lowest element index wins a cell claimed by several.
 
 use crate::domain::Domain;
@@ -42,8 +46,8 @@ pub struct Staircase {
 }
 
 impl Staircase {
-    /// The staircase of the live elements of `d` in `grid`.
-    pub fn new(grid: &Grid, d: &Domain) -> Self {
+    /// The staircase of the live elements of `d` in `grid`, their nodes at `x` \[m\].
+    pub fn new(grid: &Grid, d: &Domain, x: &[[f64; 3]]) -> Self {
         let n = grid.len();
         let [nx, ny, _] = grid.shape();
         let mut owner = vec![NONE; n];
@@ -61,13 +65,14 @@ impl Staircase {
             let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
             let mut centroid = [0.0; 3];
             for &k in nodes {
-                let x = d.x0[k as usize];
+                let x = x[k as usize];
                 for a in 0..3 {
                     lo[a] = lo[a].min(x[a]);
                     hi[a] = hi[a].max(x[a]);
                     centroid[a] += 0.125 * x[a];
                 }
             }
+            let planes = face_planes(nodes, x);
             let range: [(usize, usize); 3] = std::array::from_fn(|a| {
                 let c = &centres[a];
                 (
@@ -79,6 +84,10 @@ impl Staircase {
             for k in range[2].0..range[2].1 {
                 for j in range[1].0..range[1].1 {
                     for i in range[0].0..range[0].1 {
+                        let p = [centres[0][i], centres[1][j], centres[2][k]];
+                        if !inside(&planes, &p) {
+                            continue;
+                        }
                         let c = grid.index(i, j, k);
                         if owner[c] == NONE {
                             owner[c] = e as u32;
@@ -116,7 +125,7 @@ impl Staircase {
                 }
                 let (solid, direction) = if sc { (c, -1.0) } else { (below, 1.0) };
                 let e = owner[solid];
-                let f = facing(d, e as usize, a, direction);
+                let f = facing(d, x, e as usize, a, direction);
                 let segment = *index.entry((e, f as u8)).or_insert_with(|| {
                     let nodes = d.conn[e as usize];
                     segments.push(HEX_FACES[f].map(|l| nodes[l]));
@@ -144,13 +153,34 @@ impl Staircase {
     }
 }
 
-/// The local face of element `e` whose initial outward normal points most along
+/// The six face planes of the hexahedron `nodes` at `x`: the centroid of each face and its
+/// outward normal `(x₂ − x₀) × (x₃ − x₁)` (the order of [`HEX_FACES`]).
+fn face_planes(nodes: &[u32; 8], x: &[[f64; 3]]) -> [([f64; 3], [f64; 3]); 6] {
+    std::array::from_fn(|f| {
+        let p = HEX_FACES[f].map(|l| x[nodes[l] as usize]);
+        let centroid = std::array::from_fn(|a| 0.25 * (p[0][a] + p[1][a] + p[2][a] + p[3][a]));
+        let normal = crate::hex::cross(
+            &crate::hex::sub(&p[2], &p[0]),
+            &crate::hex::sub(&p[3], &p[1]),
+        );
+        (centroid, normal)
+    })
+}
+
+/// Whether `p` lies on the inner side of (or on) every plane.
+fn inside(planes: &[([f64; 3], [f64; 3]); 6], p: &[f64; 3]) -> bool {
+    planes.iter().all(|(c, n)| {
+        (p[0] - c[0]) * n[0] + (p[1] - c[1]) * n[1] + (p[2] - c[2]) * n[2] <= 0.0
+    })
+}
+
+/// The local face of element `e` whose outward normal at `x` points most along
 /// `direction · e_axis`.
-fn facing(d: &Domain, e: usize, axis: usize, direction: f64) -> usize {
+fn facing(d: &Domain, x: &[[f64; 3]], e: usize, axis: usize, direction: f64) -> usize {
     let nodes = d.conn[e];
     let mut best = (f64::NEG_INFINITY, 0);
     for (f, local) in HEX_FACES.iter().enumerate() {
-        let x = local.map(|l| d.x0[nodes[l] as usize]);
+        let x = local.map(|l| x[nodes[l] as usize]);
         let d1 = crate::hex::sub(&x[2], &x[0]);
         let d2 = crate::hex::sub(&x[3], &x[1]);
         let a = crate::hex::cross(&d1, &d2);

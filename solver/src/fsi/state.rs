@@ -1,13 +1,16 @@
 //! A coupled run's state as bytes, for the checkpoints of `debris run`: the fluid (time, cycle,
 //! the seven conserved columns, the counters, whether the burn is still on), the walls'
-//! velocities, impulses and outflow, and the driver's bank, exchange and step lengths. It is
-//! read back into a coupling built afresh on the same scene, after the structure's own state
-//! ([`Solver::read_state`]): the staircase is rebuilt from the elements alive then (a function
-//! of them alone, [`Staircase::new`]), so that the run continues with the same bits.
+//! velocities, impulses and cell banks, the nodes' positions at the last rebuild, and the
+//! driver's impulse bank, exchange and step lengths. It is read back into a coupling built
+//! afresh on the same scene, after the structure's own state ([`Solver::read_state`]): the
+//! staircase is rebuilt from the elements alive then at those positions (a function of them
+//! alone, [`Staircase::new`]: an element that eroded since the last rebuild owned no cell),
+//! so that the run continues with the same bits.
 
 use super::{Coupling, FluidTotals, Staircase, NONE};
 use crate::checkpoint::{StateError, StateReader, StateWriter};
 use crate::euler::state::NVAR;
+use crate::euler::BANK;
 use crate::solver::Solver;
 
 impl Coupling {
@@ -37,24 +40,21 @@ impl Coupling {
         for a in &walls.impulse {
             w.f64s(a);
         }
-        let o = &walls.outflow;
-        w.rows(&[[
-            o.mass,
-            o.momentum[0],
-            o.momentum[1],
-            o.momentum[2],
-            o.energy,
-        ]]);
+        w.rows(&walls.bank);
+        w.rows(&self.reference);
         let x = &self.exchange;
-        w.rows(&[
-            x.impulse_from_fluid,
-            x.impulse_applied,
-            x.impulse_lost,
-            [x.work_on_walls, x.opened_mass, x.opened_energy],
-        ]);
-        w.u64(x.fluid_steps);
-        w.u64(x.structure_steps);
-        w.u64(x.rebuilds);
+        w.rows(&[x.impulse_from_fluid, x.impulse_applied, x.impulse_lost]);
+        w.f64(x.work_on_walls);
+        for v in [
+            x.fluid_steps,
+            x.structure_steps,
+            x.rebuilds,
+            x.cells_closed,
+            x.cells_opened,
+            x.merges,
+        ] {
+            w.u64(v);
+        }
         w.rows(&self.pending);
         w.f64s(&self.load.lock().pressure);
         w.f64(self.dt_prev);
@@ -96,15 +96,16 @@ impl Coupling {
         for a in &mut impulse {
             *a = r.f64s(Some(n), "wall impulses")?;
         }
-        let outflow = r.rows::<5>(Some(1), "wall outflow")?[0];
-        let exchange = r.rows::<3>(Some(4), "exchange")?;
-        let steps = [
-            r.u64("fluid steps")?,
-            r.u64("structure steps")?,
-            r.u64("rebuilds")?,
-        ];
+        let bank = r.rows::<BANK>(Some(n), "cell banks")?;
+        let reference = r.rows::<3>(Some(solver.domain.x.len()), "rebuild positions")?;
+        let exchange = r.rows::<3>(Some(3), "exchange")?;
+        let work_on_walls = r.f64("work on the walls")?;
+        let mut counts = [0; 6];
+        for c in &mut counts {
+            *c = r.u64("coupling counters")?;
+        }
 
-        self.staircase = Staircase::new(&self.euler.grid, &solver.domain);
+        self.staircase = Staircase::new(&self.euler.grid, &solver.domain, &reference);
         let segments = self.staircase.segments.len();
         let pending = r.rows::<3>(Some(segments), "impulse bank")?;
         let pressure = r.f64s(Some(segments), "segment pressures")?;
@@ -135,16 +136,22 @@ impl Coupling {
             }
             w.velocity = velocity;
             w.impulse = impulse;
-            w.outflow.mass = outflow[0];
-            w.outflow.momentum = [outflow[1], outflow[2], outflow[3]];
-            w.outflow.energy = outflow[4];
+            w.bank = bank;
         }
+        self.reference = reference;
         let x = &mut self.exchange;
         x.impulse_from_fluid = exchange[0];
         x.impulse_applied = exchange[1];
         x.impulse_lost = exchange[2];
-        [x.work_on_walls, x.opened_mass, x.opened_energy] = exchange[3];
-        [x.fluid_steps, x.structure_steps, x.rebuilds] = steps;
+        x.work_on_walls = work_on_walls;
+        [
+            x.fluid_steps,
+            x.structure_steps,
+            x.rebuilds,
+            x.cells_closed,
+            x.cells_opened,
+            x.merges,
+        ] = counts;
         let load = &mut solver.pressures[self.load_index];
         load.segments = self.staircase.segments.clone();
         load.owners = self.staircase.keys.iter().map(|k| k.0).collect();

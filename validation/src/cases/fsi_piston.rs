@@ -130,10 +130,9 @@ fn piston(o: &Options, cells: usize, subcycle: bool) -> Result<Outcome, String> 
     // The far end is a rigid wall in still air (the rarefaction has not reached it): it gives
     // the air the impulse p₀ A t.
     let wall = P0 * o.factor("pressure") * area * c.euler.time;
-    let swept = c.outflow();
+    let banked = c.banked();
     let residual =
-        (f1.momentum[0] - f0.momentum[0]) + plate + c.pending_impulse()[0] + swept.momentum[0]
-            - wall;
+        (f1.momentum[0] - f0.momentum[0]) + plate + c.pending_impulse()[0] + banked[2] - wall;
     let structure_energy = s.energy.kinetic + s.energy.internal - e0;
     let w = c.exchange.work_on_walls;
     let face = (0..c.staircase.segments.len())
@@ -145,8 +144,8 @@ fn piston(o: &Options, cells: usize, subcycle: bool) -> Result<Outcome, String> 
         time: s.time - 0.5 * s.dt,
         pressure,
         momentum: residual / plate,
-        energy: ((f1.energy - f0.energy) + swept.energy + structure_energy) / w,
-        fluid_energy: ((f1.energy - f0.energy) + swept.energy + w) / w,
+        energy: ((f1.energy - f0.energy) + banked[5] + structure_energy) / w,
+        fluid_energy: ((f1.energy - f0.energy) + banked[5] + w) / w,
         steps: [c.exchange.structure_steps, c.exchange.fluid_steps],
     })
 }
@@ -176,19 +175,19 @@ fn run(o: &Options) -> Result<Vec<Metric>, String> {
         0.01,
     ));
     m.push(Metric::new(
-        "momentum: (Δ gas + swept + plate + banked − far-wall impulse) / plate",
+        "momentum: (Δ gas + cell banks + plate + impulse bank − far-wall impulse) / plate",
         a.momentum,
         0.0,
         1e-9,
     ));
     m.push(Metric::new(
-        "energy: (Δ gas + swept + Δ plate) / work on the plate",
+        "energy: (Δ gas + cell banks + Δ plate) / work on the plate",
         a.energy,
         0.0,
         0.01,
     ));
     m.push(Metric::new(
-        "gas energy: (Δ gas + swept + work on walls) / work",
+        "gas energy: (Δ gas + cell banks + work on walls) / work",
         a.fluid_energy,
         0.0,
         1e-9,
