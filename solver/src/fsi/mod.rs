@@ -387,3 +387,6 @@ mod tests {
         assert!(c.staircase.keys.iter().all(|k| k.0 != 0));
     }
 }
+
+#[cfg(test)]
+mod moving_tests;

@@ -8,18 +8,21 @@
 //! - a fluid cell that turns solid puts its content `U V` into its bank;
 //! - a solid cell that turns fluid takes the intensive state of its bank, `U = B / V_B` (`V_B`
 //!   the gas volume the bank holds, `α = B_α / V_B`), when that state is admissible, the bank
-//!   holds at least [`MIN_FILL`] of the cell and the cell has solid neighbours; the difference
-//!   `U V − B` is taken from the banks of those neighbours in equal parts (the walls that now
-//!   bound the cell are still inside it by `V − V_B`: their banks hold that as negative gas,
-//!   which the transpiration refills as they recede). Otherwise the bank is merged with the
-//!   fluid neighbours: the conserved totals of the cell and of its fluid face neighbours
-//!   (a second ring if needed), over their summed volume, in a fixed order (the conservative
-//!   merging of small cut cells, Hu, Khoo, Adams & Huang 2006, J. Comput. Phys. 219); the
-//!   merged α is the volume average of the neighbours' α and the bank's `B_α / V_B`.
+//!   holds at least [`MIN_FILL`] of the cell and the cell has solid neighbours downstream of
+//!   its wall's motion; the difference `U V − B` is taken from the banks of those neighbours,
+//!   weighted by `(x_q − x_c)·w` (the walls that now bound the cell are still inside it by
+//!   `V − V_B`: their banks hold that as negative gas, which the transpiration refills as they
+//!   recede). Otherwise the bank is merged with the fluid neighbours: the conserved totals of
+//!   the cell and of its fluid face neighbours (a second ring if needed), over their summed
+//!   volume, in a fixed order (the conservative merging of small cut cells, Hu, Khoo, Adams &
+//!   Huang 2006, J. Comput. Phys. 219); the merged α is the volume average of the neighbours'
+//!   α and the bank's `B_α / V_B`. A bank that no merge makes admissible (drained by a wall
+//!   that moved into the gas) goes to the cell's first solid neighbour, and the cell shares
+//!   the fluid around it.
 //!
 //! Mass, momentum and energy move between cells and banks only, so that the fluid's books
-//! (cells plus banks) close to round-off; a merged state still inadmissible after two rings
-//! is floored, and the floor is booked as the sweeps' floors are.
+//! (cells plus banks) close to round-off; a cell without solid neighbours whose merged state
+//! is still inadmissible is floored, and the floor is booked as the sweeps' floors are.
 
 use super::{Coupling, Staircase, NONE};
 use crate::domain::Domain;
@@ -27,6 +30,7 @@ use crate::euler::state::{Wave, ALPHA, ENERGY, NVAR};
 use crate::euler::sweep::DENSITY_FLOOR;
 use crate::euler::{Grid, BANK, BANK_ALPHA, BANK_VOLUME};
 use crate::solver::Solver;
+use std::collections::BTreeMap;
 
 /// The staircase is rebuilt when a node of a live element has moved this fraction of the
 /// smallest cell width since the last rebuild: a cell centre is then at most a quarter cell
@@ -83,7 +87,12 @@ impl Coupling {
     /// element moved more than [`Coupling::rebuild_distance`] since the last rebuild.
     pub(super) fn rebuild_due(&self, solver: &Solver) -> bool {
         let d = &solver.domain;
-        if self.staircase.elements.iter().any(|&e| !d.alive[e as usize]) {
+        if self
+            .staircase
+            .elements
+            .iter()
+            .any(|&e| !d.alive[e as usize])
+        {
             return true;
         }
         let limit = self.rebuild_distance * self.rebuild_distance;
@@ -135,9 +144,11 @@ impl Coupling {
             self.exchange.cells_opened += 1;
         }
         let mut pending = vec![[0.0; 3]; new.segments.len()];
+        let index: BTreeMap<(u32, u8), usize> =
+            new.keys.iter().enumerate().map(|(m, k)| (*k, m)).collect();
         for (k, key) in self.staircase.keys.iter().enumerate() {
-            match new.keys.iter().position(|n| n == key) {
-                Some(m) => pending[m] = self.pending[k],
+            match index.get(key) {
+                Some(&m) => pending[m] = self.pending[k],
                 None => {
                     for a in 0..3 {
                         self.exchange.impulse_lost[a] += self.pending[k][a];
@@ -171,8 +182,19 @@ impl Coupling {
         };
         let b = walls.bank[c];
         let gas = b[BANK_VOLUME];
-        let solid: Vec<usize> = neighbours(grid, c).filter(|&q| walls.solid[q]).collect();
-        if gas >= MIN_FILL * v && !solid.is_empty() {
+        // The walls now bounding the cell downstream of its wall's motion, weighted by how
+        // much they lie along it.
+        let x = grid.centre(c);
+        let w = walls.velocity[c];
+        let downstream: Vec<(usize, f64)> = neighbours(grid, c)
+            .filter(|&q| walls.solid[q])
+            .map(|q| {
+                let y = grid.centre(q);
+                (q, (0..3).map(|a| (y[a] - x[a]) * w[a]).sum::<f64>())
+            })
+            .filter(|&(_, along)| along > 0.0)
+            .collect();
+        if gas >= MIN_FILL * v && !downstream.is_empty() {
             let mut u = [0.0; NVAR];
             for k in 0..ENERGY + 1 {
                 u[k] = b[k] / gas;
@@ -185,14 +207,15 @@ impl Coupling {
                 }
                 deficit[BANK_ALPHA] = u[ALPHA] * v - b[BANK_ALPHA];
                 deficit[BANK_VOLUME] = v - gas;
-                let share = 1.0 / solid.len() as f64;
+                let sum: f64 = downstream.iter().map(|d| d.1).sum();
                 let e = &mut self.euler;
                 e.fields.set(c, u);
                 let Some(walls) = e.walls.as_mut() else {
                     return;
                 };
                 walls.bank[c] = [0.0; BANK];
-                for q in solid {
+                for (q, along) in downstream {
+                    let share = along / sum;
                     for (x, dx) in walls.bank[q].iter_mut().zip(&deficit) {
                         *x -= dx * share;
                     }
@@ -206,18 +229,58 @@ impl Coupling {
     /// Merges the bank of opened cell `c` with its fluid neighbours (module documentation).
     fn merge(&mut self, c: usize, waiting: &[bool]) {
         self.exchange.merges += 1;
-        let e = &self.euler;
-        let Some(walls) = e.walls.as_ref() else {
+        let Some(walls) = self.euler.walls.as_ref() else {
             return;
         };
         let b = walls.bank[c];
-        let mut total = [0.0; NVAR];
-        total[..ENERGY + 1].copy_from_slice(&b[..ENERGY + 1]);
-        let (mut alpha, mut weight) = if b[BANK_VOLUME] > 0.0 {
-            (b[BANK_ALPHA].max(0.0), b[BANK_VOLUME])
-        } else {
-            (0.0, 0.0)
+        let (set, state) = self.merged(c, Some(&b), waiting);
+        let admissible = set.iter().all(|&q| self.admissible(&state, q));
+        let keeper = neighbours(&self.euler.grid, c).find(|&q| walls.solid[q]);
+        let (set, state) = match keeper {
+            Some(k) if !admissible => {
+                // The bank cannot be given to the fluid here (a wall that moved into the gas
+                // drained it): a solid neighbour keeps it, the cell takes its share of the
+                // fluid around it.
+                if let Some(walls) = self.euler.walls.as_mut() {
+                    for (x, y) in walls.bank[k].iter_mut().zip(&b) {
+                        *x += y;
+                    }
+                }
+                self.merged(c, None, waiting)
+            }
+            _ => (set, state),
         };
+        for &q in &set {
+            let mut u = state;
+            if !self.admissible(&u, q) {
+                self.floor(q, &mut u);
+            }
+            self.euler.fields.set(q, u);
+        }
+        if let Some(walls) = self.euler.walls.as_mut() {
+            walls.bank[c] = [0.0; BANK];
+        }
+    }
+
+    /// The cells a merge of opened cell `c` (its bank `bank`, or none) takes in, up to
+    /// [`MAX_RINGS`] rings of fluid face neighbours until the merged state is admissible, and
+    /// that state (grid order).
+    fn merged(
+        &self,
+        c: usize,
+        bank: Option<&[f64; BANK]>,
+        waiting: &[bool],
+    ) -> (Vec<usize>, [f64; NVAR]) {
+        let e = &self.euler;
+        let mut total = [0.0; NVAR];
+        let (mut alpha, mut weight) = (0.0, 0.0);
+        if let Some(b) = bank {
+            total[..ENERGY + 1].copy_from_slice(&b[..ENERGY + 1]);
+            if b[BANK_VOLUME] > 0.0 {
+                (alpha, weight) = (b[BANK_ALPHA].max(0.0), b[BANK_VOLUME]);
+            }
+        }
+        let solid = |q: usize| e.walls.as_ref().is_some_and(|w| w.solid[q]);
         let mut set = vec![c];
         let mut volume = e.grid.volume(c);
         let mut state = [0.0; NVAR];
@@ -225,7 +288,7 @@ impl Coupling {
             let members = set.len();
             for m in 0..members {
                 for q in neighbours(&e.grid, set[m]) {
-                    if walls.solid[q] || waiting[q] || set.contains(&q) {
+                    if solid(q) || waiting[q] || set.contains(&q) {
                         continue;
                     }
                     let vq = e.grid.volume(q);
@@ -249,16 +312,7 @@ impl Coupling {
                 break;
             }
         }
-        for &q in &set {
-            let mut u = state;
-            if !self.admissible(&u, q) {
-                self.floor(q, &mut u);
-            }
-            self.euler.fields.set(q, u);
-        }
-        if let Some(walls) = self.euler.walls.as_mut() {
-            walls.bank[c] = [0.0; BANK];
-        }
+        (set, state)
     }
 
     /// Raises the partial densities of `u` (cell `q`) to [`DENSITY_FLOOR`] and its pressure
@@ -278,7 +332,7 @@ impl Coupling {
         let rho = u[0] + u[1];
         let kinetic = 0.5 * (u[2] * u[2] + u[3] * u[3] + u[4] * u[4]) / rho;
         let p = closure.pressure(u[ENERGY] - kinetic);
-        if !(p >= e.p_floor) {
+        if p.is_nan() || p < e.p_floor {
             let energy = closure.internal_energy(e.p_floor) + kinetic;
             e.stats.floor_energy += (energy - u[ENERGY]) * v;
             u[ENERGY] = energy;

@@ -169,9 +169,9 @@ fn face_planes(nodes: &[u32; 8], x: &[[f64; 3]]) -> [([f64; 3], [f64; 3]); 6] {
 
 /// Whether `p` lies on the inner side of (or on) every plane.
 fn inside(planes: &[([f64; 3], [f64; 3]); 6], p: &[f64; 3]) -> bool {
-    planes.iter().all(|(c, n)| {
-        (p[0] - c[0]) * n[0] + (p[1] - c[1]) * n[1] + (p[2] - c[2]) * n[2] <= 0.0
-    })
+    planes
+        .iter()
+        .all(|(c, n)| (p[0] - c[0]) * n[0] + (p[1] - c[1]) * n[1] + (p[2] - c[2]) * n[2] <= 0.0)
 }
 
 /// The local face of element `e` whose outward normal at `x` points most along
