@@ -37,6 +37,12 @@ pub const FSI_PISTON: Case = Case {
 const TUBE: f64 = 1.0;
 const PLATE: f64 = 0.01;
 const T_END: f64 = 2.0e-3;
+/// The tube goes on beyond the plate for this length \[m\], filled with the air at
+/// [`AHEAD`] of its pressure and density: room for the plate to move into (13 cm by 2 ms) while
+/// its shock (≈ 420 m/s) stays clear of the open end, which then gives the gas exactly
+/// `−p_ahead A t`.
+const EXTENSION: f64 = 1.0;
+const AHEAD: f64 = 1e-4;
 /// Air at rest: 1 MPa, 11.6 kg/m³ (c₀ = 347 m/s); γ = 1.4.
 const P0: f64 = 1.0e6;
 const RHO0: f64 = 11.6;
@@ -85,6 +91,7 @@ struct Outcome {
     /// Fluid energy change + work on the walls, over that work (the fluid's own identity).
     fluid_energy: f64,
     steps: [u64; 2],
+    rebuilds: u64,
 }
 
 fn piston(o: &Options, cells: usize, subcycle: bool) -> Result<Outcome, String> {
@@ -103,8 +110,13 @@ fn piston(o: &Options, cells: usize, subcycle: bool) -> Result<Outcome, String> 
     ] {
         s.fix(&mesh.node_sets[set], dof);
     }
+    let beyond = (EXTENSION / h).round() as usize;
     let grid = Grid::cartesian(
-        Axis::uniform(0.0, TUBE + plate_cells as f64 * h, cells + plate_cells),
+        Axis::uniform(
+            0.0,
+            TUBE + (plate_cells + beyond) as f64 * h,
+            cells + plate_cells + beyond,
+        ),
         Axis::single(0.0, h),
         Axis::single(0.0, h),
     );
@@ -114,6 +126,8 @@ fn piston(o: &Options, cells: usize, subcycle: bool) -> Result<Outcome, String> 
         Primitive::air(RHO0, P0 * o.factor("pressure")),
     );
     e.boundaries[0] = [Boundary::Reflective, Boundary::Transmissive];
+    let p_ahead = AHEAD * P0 * o.factor("pressure");
+    e.set_state(|x| (x[0] > TUBE).then(|| Primitive::air(AHEAD * RHO0, p_ahead)));
     let mut c = Coupling::new(&mut s, e);
     c.subcycle = subcycle;
     let f0 = c.fluid_totals();
@@ -128,8 +142,8 @@ fn piston(o: &Options, cells: usize, subcycle: bool) -> Result<Outcome, String> 
     let mass: f64 = s.domain.node_mass.iter().sum();
     let area = h * h;
     // The far end is a rigid wall in still air (the rarefaction has not reached it): it gives
-    // the air the impulse p₀ A t.
-    let wall = P0 * o.factor("pressure") * area * c.euler.time;
+    // the air the impulse p₀ A t; the open end beyond the plate takes −p_ahead A t.
+    let wall = (P0 * o.factor("pressure") - p_ahead) * area * c.euler.time;
     let banked = c.banked();
     let residual =
         (f1.momentum[0] - f0.momentum[0]) + plate + c.pending_impulse()[0] + banked[2] - wall;
@@ -147,6 +161,7 @@ fn piston(o: &Options, cells: usize, subcycle: bool) -> Result<Outcome, String> 
         energy: ((f1.energy - f0.energy) + banked[5] + structure_energy) / w,
         fluid_energy: ((f1.energy - f0.energy) + banked[5] + w) / w,
         steps: [c.exchange.structure_steps, c.exchange.fluid_steps],
+        rebuilds: c.exchange.rebuilds,
     })
 }
 
@@ -194,6 +209,7 @@ fn run(o: &Options) -> Result<Vec<Metric>, String> {
     ));
     m.push(Metric::info("structure steps", a.steps[0] as f64));
     m.push(Metric::info("fluid steps", a.steps[1] as f64));
+    m.push(Metric::info("staircase rebuilds", a.rebuilds as f64));
     let b = piston(o, cells, true)?;
     m.push(Metric::new(
         "subcycled: plate velocity / simple-wave ODE",
