@@ -273,13 +273,19 @@ impl Coupling {
             .unwrap_or_default()
     }
 
+    /// Whether cell `c` is a fluid cell: neither under the structure nor sealed in it (an
+    /// opened cell with no fluid neighbour yet, see [`rebuild`]).
+    pub fn is_fluid(&self, c: usize) -> bool {
+        self.euler.walls.as_ref().map_or(true, |w| !w.solid[c])
+    }
+
     /// Mass, momentum and energy of the fluid cells.
     pub fn fluid_totals(&self) -> FluidTotals {
         let e = &self.euler;
         let cols = &e.fields.columns;
         let mut t = FluidTotals::default();
         for c in 0..e.grid.len() {
-            if self.staircase.owner[c] != NONE {
+            if !self.is_fluid(c) {
                 continue;
             }
             let v = e.grid.volume(c);

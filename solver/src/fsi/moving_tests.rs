@@ -63,8 +63,7 @@ fn books(c: &Coupling) -> (f64, [f64; 3], f64) {
 fn all_admissible(c: &Coupling) -> bool {
     let e = &c.euler;
     (0..e.grid.len()).all(|q| {
-        c.staircase.owner[q] != NONE
-            || Wave::admissible_conserved(&e.fields.get(q), &e.mixture, 1.0, e.p_floor)
+        !c.is_fluid(q) || Wave::admissible_conserved(&e.fields.get(q), &e.mixture, 1.0, e.p_floor)
     })
 }
 
@@ -215,7 +214,7 @@ fn mass_beyond(c: &Coupling) -> f64 {
     let e = &c.euler;
     let cols = &e.fields.columns;
     (0..e.grid.len())
-        .filter(|&q| c.staircase.owner[q] == NONE && e.grid.centre(q)[0] > 0.6)
+        .filter(|&q| c.is_fluid(q) && e.grid.centre(q)[0] > 0.6)
         .map(|q| (cols[AIR][q] + cols[PRODUCTS][q]) * e.grid.volume(q))
         .sum()
 }

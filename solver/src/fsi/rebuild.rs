@@ -20,6 +20,11 @@
 //!   that moved into the gas) goes to the cell's first solid neighbour, and the cell shares
 //!   the fluid around it.
 //!
+//! A cell that opens with no fluid neighbour (the interior of an eroded element inside the
+//! structure) and no admissible state of its own stays **sealed**: solid for the sweeps, its
+//! bank kept, until a rebuild gives it a fluid neighbour (a floored near-vacuum there would
+//! hold the fluid's step to its sound speed, ≈ 26 km/s at the floors).
+//!
 //! Mass, momentum and energy move between cells and banks only, so that the fluid's books
 //! (cells plus banks) close to round-off; a cell without solid neighbours whose merged state
 //! is still inadmissible is floored, and the floor is booked as the sweeps' floors are.
@@ -82,6 +87,93 @@ fn neighbours(grid: &Grid, c: usize) -> impl Iterator<Item = usize> {
     })
 }
 
+/// The area vector `½ (x₂ − x₀) × (x₃ − x₁)` and centroid of segment `seg` at `x`.
+fn area_and_centroid(seg: &[u32; 4], x: &[[f64; 3]]) -> ([f64; 3], [f64; 3]) {
+    let p = seg.map(|n| x[n as usize]);
+    let a = crate::hex::cross(
+        &crate::hex::sub(&p[2], &p[0]),
+        &crate::hex::sub(&p[3], &p[1]),
+    );
+    (
+        a.map(|v| 0.5 * v),
+        std::array::from_fn(|k| 0.25 * (p[0][k] + p[1][k] + p[2][k] + p[3][k])),
+    )
+}
+
+/// The impulse bank of the segments of `old` carried over to those of `new`: by
+/// `(element, local face)` where the segment remains; a segment of a live element that is no
+/// longer loaded passes its bank to the segment of the same element whose area vector is most
+/// along its own, else (the element faces no fluid now) to the new segment nearest to it
+/// (centroids; the lowest index of equals). Returns the new bank and the impulse lost with the
+/// segments of eroded elements \[N·s\].
+fn carry_over(
+    old: &Staircase,
+    new: &Staircase,
+    bank: &[[f64; 3]],
+    d: &Domain,
+) -> (Vec<[f64; 3]>, [f64; 3]) {
+    let mut pending = vec![[0.0; 3]; new.segments.len()];
+    let mut lost = [0.0; 3];
+    let index: BTreeMap<(u32, u8), usize> =
+        new.keys.iter().enumerate().map(|(m, k)| (*k, m)).collect();
+    let mut of_element: BTreeMap<u32, Vec<usize>> = BTreeMap::new();
+    for (m, k) in new.keys.iter().enumerate() {
+        of_element.entry(k.0).or_default().push(m);
+    }
+    let geometry: Vec<([f64; 3], [f64; 3])> = new
+        .segments
+        .iter()
+        .map(|s| area_and_centroid(s, &d.x))
+        .collect();
+    let dot = |a: &[f64; 3], b: &[f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    for (k, key) in old.keys.iter().enumerate() {
+        let j = bank[k];
+        let to = if let Some(&m) = index.get(key) {
+            Some(m)
+        } else if !d.alive[key.0 as usize] || new.segments.is_empty() {
+            None
+        } else {
+            let (a, x) = area_and_centroid(&old.segments[k], &d.x);
+            let best = |score: &dyn Fn(usize) -> f64,
+                        candidates: &mut dyn Iterator<Item = usize>| {
+                candidates.fold((f64::NEG_INFINITY, usize::MAX), |b, m| {
+                    let s = score(m);
+                    if s > b.0 {
+                        (s, m)
+                    } else {
+                        b
+                    }
+                })
+            };
+            let pick = match of_element.get(&key.0) {
+                Some(list) => best(&|m| dot(&a, &geometry[m].0), &mut list.iter().copied()),
+                None => best(
+                    &|m| {
+                        let y = geometry[m].1;
+                        let r = [y[0] - x[0], y[1] - x[1], y[2] - x[2]];
+                        -dot(&r, &r)
+                    },
+                    &mut (0..new.segments.len()),
+                ),
+            };
+            (pick.1 != usize::MAX).then_some(pick.1)
+        };
+        match to {
+            Some(m) => {
+                for a in 0..3 {
+                    pending[m][a] += j[a];
+                }
+            }
+            None => {
+                for a in 0..3 {
+                    lost[a] += j[a];
+                }
+            }
+        }
+    }
+    (pending, lost)
+}
+
 impl Coupling {
     /// Whether the staircase must be rebuilt: an owning element eroded, or a node of a live
     /// element moved more than [`Coupling::rebuild_distance`] since the last rebuild.
@@ -104,8 +196,8 @@ impl Coupling {
 
     /// The staircase of the live elements at their current positions: cells that turn solid
     /// bank their content, cells that turn fluid get their bank back (see the module
-    /// documentation); the wall faces and loaded segments follow, the banked impulse of
-    /// segments that remain carries over.
+    /// documentation); the wall faces and loaded segments follow, the banked impulse of the
+    /// segments carries over ([`carry_over`]).
     pub(super) fn rebuild(&mut self, solver: &mut Solver) {
         let d = &solver.domain;
         let new = Staircase::new(&self.euler.grid, d, &d.x);
@@ -116,9 +208,9 @@ impl Coupling {
                 return;
             };
             let cols = &e.fields.columns;
-            for (c, (&old, &now)) in self.staircase.owner.iter().zip(&new.owner).enumerate() {
-                match (old == NONE, now == NONE) {
-                    (true, false) => {
+            for (c, &now) in new.owner.iter().enumerate() {
+                match (walls.solid[c], now != NONE) {
+                    (false, true) => {
                         let v = e.grid.volume(c);
                         let b = &mut walls.bank[c];
                         for k in 0..ENERGY + 1 {
@@ -128,7 +220,7 @@ impl Coupling {
                         b[BANK_VOLUME] += v;
                         self.exchange.cells_closed += 1;
                     }
-                    (false, true) => opened.push(c),
+                    (true, false) => opened.push(c),
                     _ => {}
                 }
                 walls.solid[c] = now != NONE;
@@ -138,23 +230,30 @@ impl Coupling {
         for &c in &opened {
             waiting[c] = true;
         }
-        for &c in &opened {
-            waiting[c] = false;
-            self.open(c, &waiting);
-            self.exchange.cells_opened += 1;
-        }
-        let mut pending = vec![[0.0; 3]; new.segments.len()];
-        let index: BTreeMap<(u32, u8), usize> =
-            new.keys.iter().enumerate().map(|(m, k)| (*k, m)).collect();
-        for (k, key) in self.staircase.keys.iter().enumerate() {
-            match index.get(key) {
-                Some(&m) => pending[m] = self.pending[k],
-                None => {
-                    for a in 0..3 {
-                        self.exchange.impulse_lost[a] += self.pending[k][a];
-                    }
+        // A cell with no fluid neighbour to take it in waits for the others; one that still
+        // has none stays sealed (solid, its bank kept) until a neighbour opens.
+        let mut deferred = Vec::new();
+        for pass in 0..2 {
+            let cells = if pass == 0 {
+                opened.clone()
+            } else {
+                std::mem::take(&mut deferred)
+            };
+            for c in cells {
+                waiting[c] = false;
+                if self.open(c, &waiting) {
+                    self.exchange.cells_opened += 1;
+                } else if pass == 0 {
+                    waiting[c] = true;
+                    deferred.push(c);
+                } else if let Some(walls) = self.euler.walls.as_mut() {
+                    walls.solid[c] = true;
                 }
             }
+        }
+        let (pending, lost) = carry_over(&self.staircase, &new, &self.pending, &solver.domain);
+        for a in 0..3 {
+            self.exchange.impulse_lost[a] += lost[a];
         }
         let load = &mut solver.pressures[self.load_index];
         load.segments = new.segments.clone();
@@ -173,12 +272,13 @@ impl Coupling {
     }
 
     /// Opens cell `c` (now fluid, its bank its gas); `waiting` marks the opened cells not
-    /// opened yet, which no merge takes in.
-    fn open(&mut self, c: usize, waiting: &[bool]) {
+    /// opened yet, which no merge takes in. False (nothing done) when its bank is no state of
+    /// its own and it has no fluid neighbour to merge with.
+    fn open(&mut self, c: usize, waiting: &[bool]) -> bool {
         let grid = &self.euler.grid;
         let v = grid.volume(c);
         let Some(walls) = self.euler.walls.as_ref() else {
-            return;
+            return false;
         };
         let b = walls.bank[c];
         let gas = b[BANK_VOLUME];
@@ -211,7 +311,7 @@ impl Coupling {
                 let e = &mut self.euler;
                 e.fields.set(c, u);
                 let Some(walls) = e.walls.as_mut() else {
-                    return;
+                    return false;
                 };
                 walls.bank[c] = [0.0; BANK];
                 for (q, along) in downstream {
@@ -220,10 +320,14 @@ impl Coupling {
                         *x -= dx * share;
                     }
                 }
-                return;
+                return true;
             }
         }
+        if !neighbours(grid, c).any(|q| !walls.solid[q] && !waiting[q]) {
+            return false;
+        }
         self.merge(c, waiting);
+        true
     }
 
     /// Merges the bank of opened cell `c` with its fluid neighbours (module documentation).

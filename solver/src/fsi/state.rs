@@ -7,7 +7,7 @@
 //! alone, [`Staircase::new`]: an element that eroded since the last rebuild owned no cell),
 //! so that the run continues with the same bits.
 
-use super::{Coupling, FluidTotals, Staircase, NONE};
+use super::{Coupling, FluidTotals, Staircase};
 use crate::checkpoint::{StateError, StateReader, StateWriter};
 use crate::euler::state::NVAR;
 use crate::euler::BANK;
@@ -40,6 +40,7 @@ impl Coupling {
         for a in &walls.impulse {
             w.f64s(a);
         }
+        w.bools(&walls.solid);
         w.rows(&walls.bank);
         w.rows(&self.reference);
         let x = &self.exchange;
@@ -96,6 +97,7 @@ impl Coupling {
         for a in &mut impulse {
             *a = r.f64s(Some(n), "wall impulses")?;
         }
+        let solid = r.bools(Some(n), "solid cells")?;
         let bank = r.rows::<BANK>(Some(n), "cell banks")?;
         let reference = r.rows::<3>(Some(solver.domain.x.len()), "rebuild positions")?;
         let exchange = r.rows::<3>(Some(3), "exchange")?;
@@ -131,9 +133,7 @@ impl Coupling {
             e.burn = None;
         }
         if let Some(w) = e.walls.as_mut() {
-            for (s, o) in w.solid.iter_mut().zip(&self.staircase.owner) {
-                *s = *o != NONE;
-            }
+            w.solid = solid;
             w.velocity = velocity;
             w.impulse = impulse;
             w.bank = bank;
