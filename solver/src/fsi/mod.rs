@@ -276,7 +276,7 @@ impl Coupling {
     /// Whether cell `c` is a fluid cell: neither under the structure nor sealed in it (an
     /// opened cell with no fluid neighbour yet, see [`rebuild`]).
     pub fn is_fluid(&self, c: usize) -> bool {
-        self.euler.walls.as_ref().map_or(true, |w| !w.solid[c])
+        self.euler.walls.as_ref().is_none_or(|w| !w.solid[c])
     }
 
     /// Mass, momentum and energy of the fluid cells.

@@ -87,25 +87,22 @@ fn neighbours(grid: &Grid, c: usize) -> impl Iterator<Item = usize> {
     })
 }
 
-/// The area vector `½ (x₂ − x₀) × (x₃ − x₁)` and centroid of segment `seg` at `x`.
-fn area_and_centroid(seg: &[u32; 4], x: &[[f64; 3]]) -> ([f64; 3], [f64; 3]) {
+/// The area vector `½ (x₂ − x₀) × (x₃ − x₁)` of segment `seg` at `x`.
+fn area(seg: &[u32; 4], x: &[[f64; 3]]) -> [f64; 3] {
     let p = seg.map(|n| x[n as usize]);
-    let a = crate::hex::cross(
+    crate::hex::cross(
         &crate::hex::sub(&p[2], &p[0]),
         &crate::hex::sub(&p[3], &p[1]),
-    );
-    (
-        a.map(|v| 0.5 * v),
-        std::array::from_fn(|k| 0.25 * (p[0][k] + p[1][k] + p[2][k] + p[3][k])),
     )
+    .map(|v| 0.5 * v)
 }
 
 /// The impulse bank of the segments of `old` carried over to those of `new`: by
 /// `(element, local face)` where the segment remains; a segment of a live element that is no
 /// longer loaded passes its bank to the segment of the same element whose area vector is most
-/// along its own, else (the element faces no fluid now) to the new segment nearest to it
-/// (centroids; the lowest index of equals). Returns the new bank and the impulse lost with the
-/// segments of eroded elements \[N·s\].
+/// along its own (the lowest index of equals), so that the impulse acts on the nodes that
+/// earned it. Returns the new bank and the impulse lost: that of eroded elements' segments,
+/// and of elements that face the fluid with no segment along the old one now \[N·s\].
 fn carry_over(
     old: &Staircase,
     new: &Staircase,
@@ -120,11 +117,7 @@ fn carry_over(
     for (m, k) in new.keys.iter().enumerate() {
         of_element.entry(k.0).or_default().push(m);
     }
-    let geometry: Vec<([f64; 3], [f64; 3])> = new
-        .segments
-        .iter()
-        .map(|s| area_and_centroid(s, &d.x))
-        .collect();
+    let areas: Vec<[f64; 3]> = new.segments.iter().map(|s| area(s, &d.x)).collect();
     let dot = |a: &[f64; 3], b: &[f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
     for (k, key) in old.keys.iter().enumerate() {
         let j = bank[k];
@@ -133,30 +126,18 @@ fn carry_over(
         } else if !d.alive[key.0 as usize] || new.segments.is_empty() {
             None
         } else {
-            let (a, x) = area_and_centroid(&old.segments[k], &d.x);
-            let best = |score: &dyn Fn(usize) -> f64,
-                        candidates: &mut dyn Iterator<Item = usize>| {
-                candidates.fold((f64::NEG_INFINITY, usize::MAX), |b, m| {
-                    let s = score(m);
+            let a = area(&old.segments[k], &d.x);
+            of_element.get(&key.0).and_then(|list| {
+                let (along, m) = list.iter().fold((0.0, usize::MAX), |b, &m| {
+                    let s = dot(&a, &areas[m]);
                     if s > b.0 {
                         (s, m)
                     } else {
                         b
                     }
-                })
-            };
-            let pick = match of_element.get(&key.0) {
-                Some(list) => best(&|m| dot(&a, &geometry[m].0), &mut list.iter().copied()),
-                None => best(
-                    &|m| {
-                        let y = geometry[m].1;
-                        let r = [y[0] - x[0], y[1] - x[1], y[2] - x[2]];
-                        -dot(&r, &r)
-                    },
-                    &mut (0..new.segments.len()),
-                ),
-            };
-            (pick.1 != usize::MAX).then_some(pick.1)
+                });
+                (along > 0.0).then_some(m)
+            })
         };
         match to {
             Some(m) => {
@@ -230,25 +211,30 @@ impl Coupling {
         for &c in &opened {
             waiting[c] = true;
         }
-        // A cell with no fluid neighbour to take it in waits for the others; one that still
-        // has none stays sealed (solid, its bank kept) until a neighbour opens.
-        let mut deferred = Vec::new();
-        for pass in 0..2 {
-            let cells = if pass == 0 {
-                opened.clone()
-            } else {
-                std::mem::take(&mut deferred)
-            };
-            for c in cells {
+        // A cell with no fluid neighbour to take it in waits for the others, pass after pass
+        // while a pass opens some; those left have no fluid neighbour and stay sealed (solid,
+        // their bank kept) until a neighbour opens.
+        let mut left = opened;
+        loop {
+            let mut next = Vec::new();
+            for &c in &left {
                 waiting[c] = false;
                 if self.open(c, &waiting) {
                     self.exchange.cells_opened += 1;
-                } else if pass == 0 {
+                } else {
                     waiting[c] = true;
-                    deferred.push(c);
-                } else if let Some(walls) = self.euler.walls.as_mut() {
-                    walls.solid[c] = true;
+                    next.push(c);
                 }
+            }
+            if next.is_empty() || next.len() == left.len() {
+                left = next;
+                break;
+            }
+            left = next;
+        }
+        if let Some(walls) = self.euler.walls.as_mut() {
+            for c in left {
+                walls.solid[c] = true;
             }
         }
         let (pending, lost) = carry_over(&self.staircase, &new, &self.pending, &solver.domain);
