@@ -92,6 +92,8 @@ pub struct Coupling {
     pending: Vec<[f64; 3]>,
     dt_prev: f64,
     fluid_dt: f64,
+    /// The last fluid interval the pressures spread the impulse bank over \[s\].
+    interval: f64,
     /// The fluid cells' totals when the coupling was made.
     initial: FluidTotals,
     /// Per node, its position at the last rebuild, NaN for the nodes of no live element then
@@ -129,6 +131,7 @@ impl Coupling {
             pending: vec![[0.0; 3]; n],
             dt_prev: 0.0,
             fluid_dt: 0.0,
+            interval: 0.0,
             initial: FluidTotals::default(),
             reference,
             rebuild_distance,
@@ -222,6 +225,14 @@ impl Coupling {
             self.exchange.impulse_from_fluid[f.axis] += j;
             self.exchange.work_on_walls += j * walls.velocity[f.solid][f.axis];
         }
+        self.interval = interval;
+        self.set_pressures(solver);
+    }
+
+    /// The pressures that apply the impulse bank over the coming structure steps (see
+    /// [`Coupling::collect`]), over the last fluid interval.
+    fn set_pressures(&mut self, solver: &Solver) {
+        let interval = self.interval;
         let x = &solver.domain.x;
         let mut s = self.load.lock();
         for (k, seg) in self.staircase.segments.iter().enumerate() {

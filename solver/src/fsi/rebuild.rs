@@ -247,6 +247,9 @@ impl Coupling {
         self.load.lock().resize(new.segments.len());
         self.pending = pending;
         self.staircase = new;
+        // The new segments carry their bank from the next structure step on, not only after
+        // the next fluid interval.
+        self.set_pressures(solver);
         self.reference = reference(&solver.domain);
         self.exchange.rebuilds += 1;
     }

@@ -60,6 +60,7 @@ impl Coupling {
         w.f64s(&self.load.lock().pressure);
         w.f64(self.dt_prev);
         w.f64(self.fluid_dt);
+        w.f64(self.interval);
         let i = &self.initial;
         w.rows(&[[
             i.mass,
@@ -113,6 +114,7 @@ impl Coupling {
         let pressure = r.f64s(Some(segments), "segment pressures")?;
         let dt_prev = r.f64("structure step")?;
         let fluid_dt = r.f64("fluid step")?;
+        let interval = r.f64("fluid interval")?;
         let initial = r.rows::<5>(Some(1), "initial fluid totals")?[0];
 
         let e = &mut self.euler;
@@ -163,6 +165,7 @@ impl Coupling {
         self.pending = pending;
         self.dt_prev = dt_prev;
         self.fluid_dt = fluid_dt;
+        self.interval = interval;
         self.initial = FluidTotals {
             mass: initial[0],
             momentum: [initial[1], initial[2], initial[3]],
